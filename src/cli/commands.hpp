@@ -1,0 +1,9 @@
+#pragma once
+// The subcommands of the `baryviz` tool, one file each in src/cli/. Each takes the arguments
+// after `baryviz` (argv[0] is the subcommand's name) and returns the process exit status.
+namespace baryviz::cli {
+
+int run_render(int argc, char** argv);
+int run_compare(int argc, char** argv);
+
+}  // namespace baryviz::cli

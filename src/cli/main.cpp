@@ -1,0 +1,64 @@
+// `baryviz`: the command-line entry point. Dispatches to one subcommand per file in src/cli/.
+//
+// Exit status: 0 success, 1 a comparison or check outside tolerance, 2 bad input (unknown flag,
+// unreadable or malformed file, absurd size, unwritable output), 3 an internal error.
+#include "commands.hpp"
+
+#include "baryviz/util/error.hpp"
+
+#include <cstring>
+#include <iostream>
+#include <string>
+
+namespace {
+
+struct Command {
+    const char* name;
+    const char* summary;
+    int (*run)(int, char**);
+};
+
+// Keep in the order a new user meets them.
+const Command kCommands[] = {
+    {"render", "rasterize a mesh or built-in shape to a PNG with the reference pipeline", baryviz::cli::run_render},
+    {"compare", "diff two PNG images (bitwise, thresholds, position tolerance, heatmap)", baryviz::cli::run_compare},
+};
+
+void print_usage(std::ostream& out) {
+    out << "usage: baryviz <command> [options]\n\n"
+           "A bit-reproducible CPU reference rasterizer and barycentric data visualization for triangle meshes.\n\n"
+           "commands:\n";
+    for (const auto& c : kCommands) out << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
+    out << "\n'baryviz <command> --help' documents every option of a command.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2) {
+        print_usage(std::cerr);
+        return 2;
+    }
+    const std::string name = argv[1];
+    if (name == "--help" || name == "-h" || name == "help") {
+        print_usage(std::cout);
+        return 0;
+    }
+    for (const auto& c : kCommands) {
+        if (name != c.name) continue;
+        try {
+            return c.run(argc - 1, argv + 1);
+        } catch (const baryviz::InputError& e) {
+            std::cerr << "baryviz: error: " << e.what() << "\n";
+            return 2;
+        } catch (const std::bad_alloc&) {
+            std::cerr << "baryviz: error: out of memory\n";
+            return 2;
+        } catch (const std::exception& e) {
+            std::cerr << "baryviz: internal error: " << e.what() << "\n";
+            return 3;
+        }
+    }
+    std::cerr << "baryviz: error: unknown command '" << name << "' (see 'baryviz --help')\n";
+    return 2;
+}
