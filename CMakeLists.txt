@@ -34,34 +34,38 @@ if(BARYVIZ_OPENMP)
 endif()
 
 # --- Libraries --------------------------------------------------------------------------------
-# One static library per part; the pipeline core knows nothing of meshes, curvature or OpenGL.
-file(GLOB BARYVIZ_UTIL_SOURCES CONFIGURE_DEPENDS src/util/*.cpp)
-add_library(baryviz_util STATIC ${BARYVIZ_UTIL_SOURCES})
-target_include_directories(baryviz_util PUBLIC include)
+# One static library per part (src/<part>/*.cpp); the pipeline core knows nothing of meshes,
+# curvature or OpenGL. A part with no .cpp yet (header-only so far) is an INTERFACE library.
+function(baryviz_add_part target)
+  cmake_parse_arguments(PART "" "" "DIRS;PUBLIC;PRIVATE" ${ARGN})
+  set(sources)
+  foreach(dir ${PART_DIRS})
+    file(GLOB found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${dir}/*.cpp)
+    list(APPEND sources ${found})
+  endforeach()
+  if(sources)
+    add_library(${target} STATIC ${sources})
+    target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+    target_link_libraries(${target} PUBLIC ${PART_PUBLIC} PRIVATE ${PART_PRIVATE})
+  else()
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${PROJECT_SOURCE_DIR}/include)
+    target_link_libraries(${target} INTERFACE ${PART_PUBLIC} ${PART_PRIVATE})
+  endif()
+endfunction()
 
-file(GLOB BARYVIZ_PIPELINE_SOURCES CONFIGURE_DEPENDS src/pipeline/*.cpp)
-add_library(baryviz_pipeline STATIC ${BARYVIZ_PIPELINE_SOURCES})
-target_link_libraries(baryviz_pipeline PUBLIC baryviz_util glm::glm)
+set(BARYVIZ_OPENMP_TARGET)
 if(OpenMP_CXX_FOUND)
-  target_link_libraries(baryviz_pipeline PUBLIC OpenMP::OpenMP_CXX)
-  target_compile_definitions(baryviz_pipeline PUBLIC BARYVIZ_HAVE_OPENMP=1)
+  set(BARYVIZ_OPENMP_TARGET OpenMP::OpenMP_CXX)
+  add_compile_definitions(BARYVIZ_HAVE_OPENMP=1)
 endif()
 
-file(GLOB BARYVIZ_IMAGE_SOURCES CONFIGURE_DEPENDS src/image/*.cpp)
-add_library(baryviz_image STATIC ${BARYVIZ_IMAGE_SOURCES})
-target_link_libraries(baryviz_image PUBLIC baryviz_util PRIVATE PkgConfig::STB)
-
-file(GLOB BARYVIZ_MESH_SOURCES CONFIGURE_DEPENDS src/mesh/*.cpp src/geometry/*.cpp)
-add_library(baryviz_mesh STATIC ${BARYVIZ_MESH_SOURCES})
-target_link_libraries(baryviz_mesh PUBLIC baryviz_util glm::glm PRIVATE tinyobjloader::tinyobjloader_double)
-if(OpenMP_CXX_FOUND)
-  target_link_libraries(baryviz_mesh PUBLIC OpenMP::OpenMP_CXX)
-endif()
-
-file(GLOB BARYVIZ_VIS_SOURCES CONFIGURE_DEPENDS src/vis/*.cpp)
-add_library(baryviz_vis STATIC ${BARYVIZ_VIS_SOURCES})
-target_link_libraries(baryviz_vis PUBLIC baryviz_pipeline baryviz_mesh baryviz_image)
-
+baryviz_add_part(baryviz_util DIRS util)
+baryviz_add_part(baryviz_pipeline DIRS pipeline PUBLIC baryviz_util glm::glm ${BARYVIZ_OPENMP_TARGET})
+baryviz_add_part(baryviz_image DIRS image PUBLIC baryviz_util PRIVATE PkgConfig::STB)
+baryviz_add_part(baryviz_mesh DIRS mesh geometry PUBLIC baryviz_util glm::glm ${BARYVIZ_OPENMP_TARGET}
+                 PRIVATE tinyobjloader::tinyobjloader_double)
+baryviz_add_part(baryviz_vis DIRS vis PUBLIC baryviz_pipeline baryviz_mesh baryviz_image)
 # --- The command-line tool --------------------------------------------------------------------
 file(GLOB BARYVIZ_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(baryviz ${BARYVIZ_CLI_SOURCES})
