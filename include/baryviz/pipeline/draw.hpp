@@ -1,0 +1,355 @@
+#pragma once
+// The reference pipeline: one indexed triangle draw, from vertex shading to pixels.
+//
+//   1. vertex stage    -- every vertex of the buffer shaded once, in parallel;
+//   2. primitive stage -- per triangle, in submission order: assembly, geometry stage,
+//                          clipping (clipping.hpp), viewport transform and snapping
+//                          (fixed_point.hpp), integer setup and culling (setup.hpp), binning
+//                          into screen tiles. Triangles are processed in parallel chunks; each
+//                          chunk keeps its own bins, so no lock is taken and the order within
+//                          every bin is the submission order;
+//   3. raster stage    -- tiles in parallel (OpenMP); within a tile the chunks' bins are
+//                          walked in order, so triangles hit each pixel in submission order.
+//                          Rows are walked bottom to top, each row's span solved exactly from
+//                          the edge functions (raster.hpp), and fragments are shaded in 2×2
+//                          quads with helper lanes (shader.hpp).
+//
+// Bit-reproducibility: every pixel's value depends only on the triangles that cover it, in
+// submission order, and on per-sample arithmetic that is the same whichever thread or tile
+// runs it. The thread count and the tile size change nothing but the speed.
+#include "baryviz/pipeline/clipping.hpp"
+#include "baryviz/pipeline/fixed_point.hpp"
+#include "baryviz/pipeline/framebuffer.hpp"
+#include "baryviz/pipeline/interpolation.hpp"
+#include "baryviz/pipeline/raster.hpp"
+#include "baryviz/pipeline/render_state.hpp"
+#include "baryviz/pipeline/setup.hpp"
+#include "baryviz/pipeline/shader.hpp"
+#include "baryviz/util/error.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <span>
+#include <string>
+#include <vector>
+
+#ifdef BARYVIZ_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+namespace baryviz {
+
+namespace detail {
+
+template <class V>
+inline constexpr std::size_t smooth_count_v = float_count_v<typename V::Smooth>;
+template <class V>
+inline constexpr std::size_t attribute_count_v = smooth_count_v<V> + float_count_v<typename V::NoPerspective>;
+
+// The smooth block's floats followed by the noperspective block's.
+template <class V>
+std::array<float, attribute_count_v<V>> pack_attributes(const V& v) {
+    std::array<float, attribute_count_v<V>> out{};
+    if constexpr (smooth_count_v<V> > 0) std::memcpy(out.data(), &v.smooth, smooth_count_v<V> * sizeof(float));
+    if constexpr (float_count_v<typename V::NoPerspective> > 0) {
+        std::memcpy(out.data() + smooth_count_v<V>, &v.noperspective,
+                    float_count_v<typename V::NoPerspective> * sizeof(float));
+    }
+    return out;
+}
+
+// A triangle ready for rasterization: exact edges plus what interpolation needs.
+template <class V>
+struct SetupTriangle {
+    TriangleEdges edges;  // edges.bounds already clipped to the scissor rectangle
+    double twice_area;
+    std::array<double, 3> inv_w;
+    std::array<float, 3> z;
+    std::array<std::array<float, attribute_count_v<V>>, 3> attributes;
+    typename V::Flat flat;
+    std::uint32_t primitive_id;
+};
+
+struct TileGrid {
+    int tile_size, columns, rows;
+    PixelRect scissor;
+
+    int count() const { return columns * rows; }
+    PixelRect tile(int index) const {
+        const int tx = index % columns, ty = index / columns;
+        return {tx * tile_size, ty * tile_size, (tx + 1) * tile_size, (ty + 1) * tile_size};
+    }
+};
+
+inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+    return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+// One parallel chunk of the primitive stage: its triangles and, per tile, their indices.
+template <class V>
+struct PrimitiveChunk {
+    std::vector<SetupTriangle<V>> triangles;
+    std::vector<std::vector<std::uint32_t>> bins;
+};
+
+template <class V>
+struct PrimitiveContext {
+    const RenderState& state;
+    const ClipPlanes& planes;
+    const TileGrid& grid;
+};
+
+// Viewport transform, snapping, setup, culling and binning of one clip-space triangle.
+template <class V>
+void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<glm::vec4, 3>& clip,
+                   const std::array<std::array<float, attribute_count_v<V>>, 3>& attributes,
+                   const typename V::Flat& flat, std::uint32_t primitive_id, PrimitiveChunk<V>& out) {
+    const int bits = ctx.state.subpixel_bits;
+    std::array<SnappedVertex, 3> snapped;
+    SetupTriangle<V> t;
+    for (int i = 0; i < 3; ++i) {
+        if (!(clip[i].w > 0.0f)) return;  // only a degenerate remnant of clipping at w = 0
+        const WindowVertex w = window_from_clip(clip[i], ctx.state.viewport);
+        snapped[i] = {snap_to_subpixel(w.x, bits), snap_to_subpixel(w.y, bits)};
+        t.inv_w[i] = w.inv_w;
+        t.z[i] = w.z;
+    }
+    const auto edges = setup_triangle(snapped, bits);
+    if (!edges) return;  // zero area after snapping
+    if (ctx.state.cull == CullMode::back && edges->counter_clockwise) return;
+    if (ctx.state.cull == CullMode::front && !edges->counter_clockwise) return;
+    t.edges = *edges;
+    t.edges.bounds = intersect(t.edges.bounds, ctx.grid.scissor);
+    if (t.edges.bounds.empty()) return;
+    t.twice_area = static_cast<double>(t.edges.twice_area);
+    t.attributes = attributes;
+    t.flat = flat;
+    t.primitive_id = primitive_id;
+
+    const std::uint32_t index = static_cast<std::uint32_t>(out.triangles.size());
+    out.triangles.push_back(t);
+    const PixelRect& b = t.edges.bounds;
+    const int ts = ctx.grid.tile_size;
+    for (int ty = b.y0 / ts; ty <= (b.y1 - 1) / ts; ++ty) {
+        for (int tx = b.x0 / ts; tx <= (b.x1 - 1) / ts; ++tx) out.bins[ty * ctx.grid.columns + tx].push_back(index);
+    }
+}
+
+// Clips one assembled (post-geometry-stage) triangle and hands the pieces to setup.
+template <class V>
+void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<V, 3>& tri, std::uint32_t primitive_id,
+                    PrimitiveChunk<V>& out) {
+    constexpr std::size_t N = attribute_count_v<V>;
+    std::array<glm::vec4, 3> clip;
+    std::array<std::array<float, N>, 3> attributes;
+    std::array<unsigned, 3> codes;
+    for (int i = 0; i < 3; ++i) {
+        clip[i] = tri[i].position;
+        if (!std::isfinite(clip[i].x) || !std::isfinite(clip[i].y) || !std::isfinite(clip[i].z) ||
+            !std::isfinite(clip[i].w)) {
+            return;  // a NaN or infinite position draws nothing
+        }
+        attributes[i] = pack_attributes(tri[i]);
+        codes[i] = outcode(ctx.planes, glm::dvec4(clip[i]));
+    }
+    const typename V::Flat& flat = tri[2].flat;  // provoking vertex: the last one
+    if (codes[0] & codes[1] & codes[2]) return;   // entirely outside one plane
+    if ((codes[0] | codes[1] | codes[2]) == 0) {
+        setup_and_bin(ctx, clip, attributes, flat, primitive_id, out);
+        return;
+    }
+    ClipPolygon<N> polygon;
+    polygon.count = 3;
+    for (int i = 0; i < 3; ++i) polygon.vertex[i] = {glm::dvec4(clip[i]), attributes[i]};
+    clip_polygon(polygon, ctx.planes, codes[0] | codes[1] | codes[2]);
+    for (int i = 1; i + 1 < polygon.count; ++i) {  // fan around vertex 0 keeps the winding
+        const std::array<int, 3> k = {0, i, i + 1};
+        std::array<glm::vec4, 3> piece_clip;
+        std::array<std::array<float, N>, 3> piece_attributes;
+        for (int j = 0; j < 3; ++j) {
+            piece_clip[j] = glm::vec4(polygon.vertex[k[j]].position);
+            piece_attributes[j] = polygon.vertex[k[j]].attributes;
+        }
+        setup_and_bin(ctx, piece_clip, piece_attributes, flat, primitive_id, out);
+    }
+}
+
+// Shades the covered lanes (bits of `mask`) of the quad whose lane 0 is pixel (x, y).
+template <class V, class FS>
+void shade_quad(const SetupTriangle<V>& t, int x, int y, unsigned mask, Framebuffer& fb, const RenderState& state,
+                const FS& fs, std::array<Fragment<V>, 4>& quad) {
+    constexpr bool derivatives = fragment_shader_uses_derivatives<FS>();
+    constexpr std::size_t ns = smooth_count_v<V>;
+    constexpr std::size_t nn = float_count_v<typename V::NoPerspective>;
+    for (int lane = 0; lane < 4; ++lane) {
+        const bool covered = (mask >> lane) & 1u;
+        if (!derivatives && !covered) continue;
+        const int px = x + (lane & 1), py = y + (lane >> 1);
+        const SampleBarycentrics b = barycentrics_from_edges(edge_values_at_pixel(t.edges, px, py), t.twice_area, t.inv_w);
+        Fragment<V>& f = quad[lane];
+        if constexpr (ns > 0) {
+            std::array<float, ns> values;
+            interpolate_attributes(t.attributes, b.perspective[1], b.perspective[2], values.data(), 0, ns);
+            std::memcpy(&f.smooth, values.data(), sizeof(values));
+        }
+        if constexpr (nn > 0) {
+            std::array<float, nn> values;
+            interpolate_attributes(t.attributes, b.screen[1], b.screen[2], values.data(), ns, nn);
+            std::memcpy(&f.noperspective, values.data(), sizeof(values));
+        }
+        f.flat = t.flat;
+        f.barycentric = glm::vec3(b.perspective[0], b.perspective[1], b.perspective[2]);
+        f.barycentric_noperspective = glm::vec3(b.screen[0], b.screen[1], b.screen[2]);
+        const float z = std::clamp(interpolate_base_plus_delta(t.z[0], t.z[1], t.z[2], b.screen[1], b.screen[2]), 0.0f, 1.0f);
+        f.frag_coord = glm::vec4(static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f, z,
+                                 static_cast<float>(b.inv_w));
+        f.front_facing = t.edges.counter_clockwise;
+        f.helper = !covered;
+        f.primitive_id = t.primitive_id;
+        f.lane = lane;
+        f.quad = quad.data();
+    }
+    for (int lane = 0; lane < 4; ++lane) {
+        if (!((mask >> lane) & 1u)) continue;
+        const Fragment<V>& f = quad[lane];
+        const int px = x + (lane & 1), py = y + (lane >> 1);
+        const float z = f.frag_coord.z;
+        if (state.depth_test != DepthTest::off) {
+            const float stored = fb.depth(px, py);
+            const bool pass = state.depth_test == DepthTest::always ||
+                              (state.depth_test == DepthTest::less && z < stored) ||
+                              (state.depth_test == DepthTest::less_equal && z <= stored);
+            if (!pass) continue;
+        }
+        glm::vec4 color(0.0f);
+        if (!fs(f, color)) continue;  // discard
+        if (state.depth_test != DepthTest::off && state.depth_write) fb.set_depth(px, py, z);
+        fb.write_color(px, py, color);
+    }
+}
+
+// Rasterizes one triangle inside one tile: rows bottom to top, quads left to right.
+template <class V, class FS>
+void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, Framebuffer& fb, const RenderState& state,
+                       const FS& fs, std::array<Fragment<V>, 4>& quad) {
+    const PixelRect r = intersect(t.edges.bounds, tile);
+    if (r.empty()) return;
+    for (int y = r.y0 & ~1; y < r.y1; y += 2) {
+        const Span lower = y >= r.y0 ? row_span(t.edges, y, r.x0, r.x1) : Span{0, 0};
+        const Span upper = y + 1 < r.y1 ? row_span(t.edges, y + 1, r.x0, r.x1) : Span{0, 0};
+        const bool lower_empty = lower.x0 >= lower.x1, upper_empty = upper.x0 >= upper.x1;
+        if (lower_empty && upper_empty) continue;
+        const int start = std::min(lower_empty ? INT_MAX : lower.x0, upper_empty ? INT_MAX : upper.x0) & ~1;
+        const int end = std::max(lower_empty ? INT_MIN : lower.x1, upper_empty ? INT_MIN : upper.x1);
+        for (int x = start; x < end; x += 2) {
+            unsigned mask = 0;
+            if (x >= lower.x0 && x < lower.x1) mask |= 1u;
+            if (x + 1 >= lower.x0 && x + 1 < lower.x1) mask |= 2u;
+            if (x >= upper.x0 && x < upper.x1) mask |= 4u;
+            if (x + 1 >= upper.x0 && x + 1 < upper.x1) mask |= 8u;
+            if (mask != 0) shade_quad(t, x, y, mask, fb, state, fs, quad);
+        }
+    }
+}
+
+inline int resolve_thread_count(int requested) {
+#ifdef BARYVIZ_HAVE_OPENMP
+    return requested > 0 ? requested : omp_get_max_threads();
+#else
+    (void)requested;
+    return 1;
+#endif
+}
+
+void validate_render_state(const RenderState& state, const Framebuffer& fb);  // throws InputError
+
+}  // namespace detail
+
+// Draws indexed triangles (three indices a triangle) through the vertex, geometry and
+// fragment stages into `fb`. Throws InputError for an index out of range, an index count
+// that is not a multiple of 3, or an invalid state (tile size, sub-pixel bits).
+template <class VS, class GS, class FS>
+    requires VertexShader<VS> && GeometryShader<GS, typename VS::Output> &&
+             FragmentShader<FS, typename GS::Output>
+void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, const GS& geometry_shader,
+          const FS& fragment_shader, std::span<const typename VS::Input> vertices,
+          std::span<const std::uint32_t> indices) {
+    using VOut = typename VS::Output;
+    using GOut = typename GS::Output;
+    detail::validate_render_state(state, fb);
+    if (indices.size() % 3 != 0) {
+        throw InputError("draw: index count " + std::to_string(indices.size()) + " is not a multiple of 3");
+    }
+    for (std::size_t i = 0; i < indices.size(); ++i) {
+        if (indices[i] >= vertices.size()) {
+            throw InputError("draw: index " + std::to_string(indices[i]) + " at position " + std::to_string(i) +
+                             " is out of range (" + std::to_string(vertices.size()) + " vertices)");
+        }
+    }
+    const int threads = detail::resolve_thread_count(state.threads);
+
+    // 1. Vertex stage.
+    std::vector<VOut> shaded(vertices.size());
+    const long long vertex_count = static_cast<long long>(vertices.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long long i = 0; i < vertex_count; ++i) shaded[i] = vertex_shader(vertices[i]);
+
+    // 2. Primitive stage, in chunks of consecutive triangles.
+    detail::TileGrid grid;
+    grid.tile_size = state.tile_size;
+    grid.columns = (fb.width() + state.tile_size - 1) / state.tile_size;
+    grid.rows = (fb.height() + state.tile_size - 1) / state.tile_size;
+    grid.scissor = detail::intersect(
+        {state.viewport.x, state.viewport.y, state.viewport.x + state.viewport.width,
+         state.viewport.y + state.viewport.height},
+        {0, 0, fb.width(), fb.height()});
+    const ClipPlanes planes = make_clip_planes(state.viewport, state.subpixel_bits);
+    const detail::PrimitiveContext<GOut> ctx{state, planes, grid};
+
+    const long long triangle_count = static_cast<long long>(indices.size() / 3);
+    const long long chunk_size = 4096;
+    const long long chunk_count = (triangle_count + chunk_size - 1) / chunk_size;
+    std::vector<detail::PrimitiveChunk<GOut>> chunks(static_cast<std::size_t>(chunk_count));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long long c = 0; c < chunk_count; ++c) {
+        detail::PrimitiveChunk<GOut>& chunk = chunks[c];
+        chunk.bins.resize(grid.count());
+        Emitter<GOut> emitter;
+        const long long end = std::min(triangle_count, (c + 1) * chunk_size);
+        for (long long p = c * chunk_size; p < end; ++p) {
+            const std::array<VOut, 3> tri = {shaded[indices[3 * p]], shaded[indices[3 * p + 1]],
+                                             shaded[indices[3 * p + 2]]};
+            emitter.reset();
+            geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
+            for (const auto& out : emitter.triangles()) {
+                detail::clip_and_setup(ctx, out, static_cast<std::uint32_t>(p), chunk);
+            }
+        }
+    }
+
+    // 3. Raster stage, tiles in parallel.
+    const int tile_count = grid.count();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (int tile_index = 0; tile_index < tile_count; ++tile_index) {
+        const PixelRect tile = detail::intersect(grid.tile(tile_index), grid.scissor);
+        if (tile.empty()) continue;
+        std::array<Fragment<GOut>, 4> quad{};
+        for (const auto& chunk : chunks) {
+            for (const std::uint32_t t : chunk.bins[tile_index]) {
+                detail::rasterize_in_tile(chunk.triangles[t], tile, fb, state, fragment_shader, quad);
+            }
+        }
+    }
+}
+
+// The same draw without a geometry stage.
+template <class VS, class FS>
+    requires VertexShader<VS> && FragmentShader<FS, typename VS::Output>
+void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, const FS& fragment_shader,
+          std::span<const typename VS::Input> vertices, std::span<const std::uint32_t> indices) {
+    draw(fb, state, vertex_shader, PassThroughGeometry<typename VS::Output>{}, fragment_shader, vertices, indices);
+}
+
+}  // namespace baryviz

@@ -1,0 +1,43 @@
+#pragma once
+// Viewport transform and vertex snapping: from clip space to the integer sub-pixel grid.
+//
+// Window coordinates are computed in single precision exactly as written in
+// `window_from_clip` (no FMA: the project builds with -ffp-contract=off), then snapped ONCE
+// to the sub-pixel grid by `snap_to_subpixel`. Everything downstream -- culling, coverage,
+// barycentrics -- uses only the snapped integers, so it is exact.
+//
+// Range: snapped coordinates must stay within ±kSnappedLimit sub-pixel units so that the
+// 64-bit edge functions of setup.hpp cannot overflow (|A·x + B·y + C| < 2^62). Vertices
+// beyond the guard band (half of that range, in window pixels: guard_band_pixels()) are
+// clipped in clip space first, which a normal scene never needs (the band is millions of
+// pixels wide at 8 sub-pixel bits).
+#include "baryviz/pipeline/render_state.hpp"
+
+#include <cstdint>
+#include <glm/vec4.hpp>
+
+namespace baryviz {
+
+inline constexpr std::int64_t kSnappedLimit = std::int64_t{1} << 29;
+inline constexpr int kMinSubpixelBits = 1;
+inline constexpr int kMaxSubpixelBits = 12;
+
+// Half the representable range, in window pixels: vertices are kept inside ±this.
+inline double guard_band_pixels(int subpixel_bits) {
+    return static_cast<double>(kSnappedLimit >> subpixel_bits) * 0.5;
+}
+
+struct WindowVertex {
+    float x, y;   // window coordinates, pixels, origin bottom-left
+    float z;      // window depth in [0, 1]
+    float inv_w;  // 1 / w_clip, for perspective-correct interpolation
+};
+
+// OpenGL's viewport transform (GL 4.6 §13.8.1), in float, in this exact operation order.
+WindowVertex window_from_clip(const glm::vec4& clip, const Viewport& viewport);
+
+// The snapping rule: round(v · 2^bits) with ties away from zero, the product computed in
+// double (exact for every float v and bits <= 12). Returns the sub-pixel integer.
+std::int64_t snap_to_subpixel(float v, int subpixel_bits);
+
+}  // namespace baryviz

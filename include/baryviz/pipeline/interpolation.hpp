@@ -1,0 +1,55 @@
+#pragma once
+// Barycentric coordinates and attribute interpolation at one sample.
+//
+// From the three exact edge values E_i at a pixel centre (setup.hpp):
+//   window-space       λ_i = E_i / (E_0 + E_1 + E_2)                 (GLSL `noperspective`)
+//   perspective-correct μ_i = (λ_i / w_i) / Σ_j (λ_j / w_j)          (GLSL `smooth`)
+// (Heckbert & Moreton, "Interpolation for polygon texture mapping and shading", 1991.)
+// When Σ λ_j / w_j is not positive -- only possible for helper lanes extrapolated outside a
+// triangle that almost touches w = 0 -- μ falls back to λ, so no NaN can appear.
+//
+// Attributes use the base-plus-delta form a = a_0 + μ_1 (a_1 − a_0) + μ_2 (a_2 − a_0), in
+// double, rounded once to float: a constant attribute comes out exactly constant, which the
+// weighted sum Σ μ_i a_i does not guarantee (see NOTES.md, "Known traps").
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace baryviz {
+
+struct SampleBarycentrics {
+    std::array<double, 3> screen;       // λ
+    std::array<double, 3> perspective;  // μ
+    double inv_w;                       // Σ λ_i / w_i: 1/w at the sample (gl_FragCoord.w)
+};
+
+inline SampleBarycentrics barycentrics_from_edges(const std::array<std::int64_t, 3>& e, double twice_area,
+                                                  const std::array<double, 3>& inv_w) {
+    SampleBarycentrics b;
+    for (int i = 0; i < 3; ++i) b.screen[i] = static_cast<double>(e[i]) / twice_area;
+    const std::array<double, 3> q = {b.screen[0] * inv_w[0], b.screen[1] * inv_w[1], b.screen[2] * inv_w[2]};
+    const double d = q[0] + q[1] + q[2];
+    b.inv_w = d;
+    if (d > 0.0) {
+        for (int i = 0; i < 3; ++i) b.perspective[i] = q[i] / d;
+    } else {
+        b.perspective = b.screen;
+    }
+    return b;
+}
+
+// a_0 + w_1 (a_1 − a_0) + w_2 (a_2 − a_0), in double, rounded to float.
+inline float interpolate_base_plus_delta(float a0, float a1, float a2, double w1, double w2) {
+    const double base = a0;
+    return static_cast<float>(base + w1 * (static_cast<double>(a1) - base) + w2 * (static_cast<double>(a2) - base));
+}
+
+template <std::size_t N>
+void interpolate_attributes(const std::array<std::array<float, N>, 3>& v, double w1, double w2, float* out,
+                            std::size_t first, std::size_t count) {
+    for (std::size_t k = first; k < first + count; ++k) {
+        out[k - first] = interpolate_base_plus_delta(v[0][k], v[1][k], v[2][k], w1, w2);
+    }
+}
+
+}  // namespace baryviz

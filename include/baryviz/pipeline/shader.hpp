@@ -1,0 +1,200 @@
+#pragma once
+// Shader stages as C++ functors, mirroring GLSL one to one.
+//
+// A draw takes three functor types, resolved at compile time (no virtual call, no heap
+// allocation per fragment):
+//
+//   struct MyVertexShader {                       // GLSL: the vertex shader
+//       using Input  = MyVertex;                  //   its `in` attributes
+//       using Output = ShaderVertex<MySmooth, None, MyFlat>;  // gl_Position + its `out`s
+//       Output operator()(const Input& in) const;
+//   };
+//   struct MyGeometryShader {                     // optional; GLSL: layout(triangles) in,
+//       using Output = ShaderVertex<...>;         //   layout(triangle_strip) out
+//       void operator()(const std::array<MyVertexShader::Output, 3>& gl_in,
+//                       std::uint32_t primitive_id, Emitter<Output>& out) const;
+//   };
+//   struct MyFragmentShader {                     // GLSL: the fragment shader
+//       bool operator()(const Fragment<MyGeometryShader::Output>& in, glm::vec4& color) const;
+//   };                                            //   return false = `discard`
+//
+// Varyings come in three blocks, one per GLSL interpolation qualifier:
+//   * `smooth`        -- perspective-correct (GLSL's default);
+//   * `noperspective` -- linear in window space;
+//   * `flat`          -- not interpolated: taken from the provoking vertex, the LAST vertex of
+//                        each triangle (GL_LAST_VERTEX_CONVENTION, OpenGL's default).
+// `smooth` and `noperspective` blocks must be trivially copyable structs made only of floats
+// (float, glm::vecN, glm::matN, arrays of them); they are interpolated component by component.
+// `flat` may be any trivially copyable type. Use `None` for an unused block.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace baryviz {
+
+// An empty varying block.
+struct None {};
+
+// Number of floats in a varying block (0 for None).
+template <class Block>
+inline constexpr std::size_t float_count_v = std::is_empty_v<Block> ? 0 : sizeof(Block) / sizeof(float);
+
+template <class Block>
+inline constexpr bool is_float_block_v =
+    std::is_trivially_copyable_v<Block> && std::is_default_constructible_v<Block> &&
+    (std::is_empty_v<Block> || sizeof(Block) % sizeof(float) == 0);
+
+// The output of a vertex or geometry shader for one vertex: gl_Position plus the varyings.
+template <class SmoothBlock = None, class NoPerspectiveBlock = None, class FlatBlock = None>
+struct ShaderVertex {
+    static_assert(is_float_block_v<SmoothBlock>, "smooth varyings must be a trivially copyable block of floats");
+    static_assert(is_float_block_v<NoPerspectiveBlock>,
+                  "noperspective varyings must be a trivially copyable block of floats");
+    static_assert(std::is_trivially_copyable_v<FlatBlock>, "flat varyings must be trivially copyable");
+    using Smooth = SmoothBlock;
+    using NoPerspective = NoPerspectiveBlock;
+    using Flat = FlatBlock;
+
+    glm::vec4 position{0.0f};  // gl_Position, in clip space
+    [[no_unique_address]] Smooth smooth{};
+    [[no_unique_address]] NoPerspective noperspective{};
+    [[no_unique_address]] Flat flat{};
+};
+
+// What a fragment shader receives for one fragment (GLSL's built-in inputs plus the varyings).
+// Fragments are shaded in 2×2 quads; `quad` points at the four fragments of this one's quad
+// (lanes 0 = (x, y), 1 = (x+1, y), 2 = (x, y+1), 3 = (x+1, y+1), x and y even, window
+// coordinates with y up), so that derivatives can be taken (see dFdx below). Lanes whose
+// pixel the triangle does not cover are helpers: their inputs are interpolated (extrapolated)
+// all the same, but they are never written.
+template <class Vertex>
+struct Fragment {
+    typename Vertex::Smooth smooth;
+    typename Vertex::NoPerspective noperspective;
+    typename Vertex::Flat flat;
+
+    glm::vec3 barycentric;                // perspective-correct barycentric coordinates (sum 1)
+    glm::vec3 barycentric_noperspective;  // window-space barycentric coordinates
+    glm::vec4 frag_coord;                 // gl_FragCoord: (x + 0.5, y + 0.5, window depth, 1/w)
+    bool front_facing;                    // gl_FrontFacing
+    bool helper;                          // gl_HelperInvocation
+    std::uint32_t primitive_id;           // gl_PrimitiveID: index of the triangle in the draw
+    int lane;                             // position in the quad, 0..3
+    const Fragment* quad;                 // the quad's four fragments
+};
+
+// --- Derivatives (GLSL 4.50 §8.14.1) ---------------------------------------------------------
+// `value` is any function of a fragment's inputs (a lambda); it is evaluated on the quad's
+// neighbours. Fine derivatives use this fragment's own row (dFdx) or column (dFdy); coarse
+// ones use the quad's lane 0 pair for all four fragments. dFdx and dFdy are the fine ones.
+template <class Vertex, class F>
+auto dFdxFine(const Fragment<Vertex>& f, F&& value) {
+    const int row = f.lane & 2;
+    return value(f.quad[row | 1]) - value(f.quad[row]);
+}
+template <class Vertex, class F>
+auto dFdyFine(const Fragment<Vertex>& f, F&& value) {
+    const int column = f.lane & 1;
+    return value(f.quad[column | 2]) - value(f.quad[column]);
+}
+template <class Vertex, class F>
+auto dFdxCoarse(const Fragment<Vertex>& f, F&& value) {
+    return value(f.quad[1]) - value(f.quad[0]);
+}
+template <class Vertex, class F>
+auto dFdyCoarse(const Fragment<Vertex>& f, F&& value) {
+    return value(f.quad[2]) - value(f.quad[0]);
+}
+template <class Vertex, class F>
+auto dFdx(const Fragment<Vertex>& f, F&& value) {
+    return dFdxFine(f, value);
+}
+template <class Vertex, class F>
+auto dFdy(const Fragment<Vertex>& f, F&& value) {
+    return dFdyFine(f, value);
+}
+// fwidth = |dFdx| + |dFdy|, component-wise for vectors.
+template <class Vertex, class F>
+auto fwidth(const Fragment<Vertex>& f, F&& value) {
+    using glm::abs;
+    using std::abs;
+    return abs(dFdx(f, value)) + abs(dFdy(f, value));
+}
+
+// --- Geometry stage ----------------------------------------------------------------------------
+// GLSL's EmitVertex()/EndPrimitive() for `layout(triangle_strip) out`: the vertices emitted
+// between two end_primitive() calls form a strip; strip triangle k is (v_k, v_k+1, v_k+2) for
+// even k and (v_k+1, v_k, v_k+2) for odd k (GL 4.6 §10.1.4), so every triangle keeps the
+// strip's winding; its provoking vertex (for `flat`) is v_k+2.
+template <class Vertex>
+class Emitter {
+public:
+    void emit_vertex(const Vertex& v) {
+        strip_.push_back(v);
+        const std::size_t n = strip_.size();
+        if (n < 3) return;
+        const std::size_t k = n - 3;
+        if (k % 2 == 0) {
+            triangles_.push_back({strip_[k], strip_[k + 1], strip_[k + 2]});
+        } else {
+            triangles_.push_back({strip_[k + 1], strip_[k], strip_[k + 2]});
+        }
+    }
+    void end_primitive() { strip_.clear(); }
+
+    // For the pipeline: the triangles emitted so far, and a reset between invocations.
+    const std::vector<std::array<Vertex, 3>>& triangles() const { return triangles_; }
+    void reset() {
+        strip_.clear();
+        triangles_.clear();
+    }
+
+private:
+    std::vector<Vertex> strip_;
+    std::vector<std::array<Vertex, 3>> triangles_;
+};
+
+// The default geometry stage: passes each triangle through unchanged.
+template <class Vertex>
+struct PassThroughGeometry {
+    using Output = Vertex;
+    void operator()(const std::array<Vertex, 3>& in, std::uint32_t /*primitive_id*/, Emitter<Vertex>& out) const {
+        out.emit_vertex(in[0]);
+        out.emit_vertex(in[1]);
+        out.emit_vertex(in[2]);
+        out.end_primitive();
+    }
+};
+
+// --- Compile-time checks of the three stages --------------------------------------------------
+template <class VS>
+concept VertexShader = requires(const VS& vs, const typename VS::Input& in) {
+    { vs(in) } -> std::same_as<typename VS::Output>;
+};
+
+template <class GS, class In>
+concept GeometryShader =
+    requires(const GS& gs, const std::array<In, 3>& tri, Emitter<typename GS::Output>& out) { gs(tri, 0u, out); };
+
+template <class FS, class Vertex>
+concept FragmentShader = requires(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color) {
+    { fs(f, color) } -> std::convertible_to<bool>;
+};
+
+// A fragment shader may declare `static constexpr bool uses_derivatives = false;` to skip
+// interpolating helper lanes. Without the declaration, derivatives are available.
+template <class FS>
+constexpr bool fragment_shader_uses_derivatives() {
+    if constexpr (requires { FS::uses_derivatives; }) {
+        return FS::uses_derivatives;
+    } else {
+        return true;
+    }
+}
+
+}  // namespace baryviz

@@ -1,0 +1,22 @@
+#include "baryviz/pipeline/draw.hpp"
+
+namespace baryviz::detail {
+
+void validate_render_state(const RenderState& state, const Framebuffer& fb) {
+    (void)fb;
+    if (state.subpixel_bits < kMinSubpixelBits || state.subpixel_bits > kMaxSubpixelBits) {
+        throw InputError("sub-pixel bits must be between " + std::to_string(kMinSubpixelBits) + " and " +
+                         std::to_string(kMaxSubpixelBits) + ", got " + std::to_string(state.subpixel_bits));
+    }
+    if (state.tile_size < 2 || state.tile_size > 1024 || state.tile_size % 2 != 0) {
+        throw InputError("tile size must be an even number from 2 to 1024, got " + std::to_string(state.tile_size));
+    }
+    if (state.viewport.width < 1 || state.viewport.height < 1 || state.viewport.width > kMaxFramebufferSide ||
+        state.viewport.height > kMaxFramebufferSide) {
+        throw InputError("viewport " + std::to_string(state.viewport.width) + "x" +
+                         std::to_string(state.viewport.height) + " is out of range");
+    }
+    if (state.threads < 0) throw InputError("thread count must be 0 (automatic) or positive");
+}
+
+}  // namespace baryviz::detail
