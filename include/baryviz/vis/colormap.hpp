@@ -1,0 +1,125 @@
+#pragma once
+// Named colour maps (`--colormap NAME`): a data value and a display range in, a colour out.
+//
+//   thesis    The ramp of the thesis, listing 5 (sections 3.3-3.5): red -> green over [lo, 0],
+//             green -> blue over [0, hi]; 0 is always pure green.
+//   viridis   matplotlib's default map (van der Walt, Smith & Firing, 2015), perceptually
+//             uniform and sequential. Table: matplotlib `_viridis_data`, 256 entries, CC0.
+//   turbo     Google's improved rainbow (Anton Mikhailov, 2019). Table: `turbo_srgb_floats`,
+//             256 entries, Copyright 2019 Google LLC, Apache-2.0.
+//   coolwarm  Moreland's diverging blue -> grey -> red ("Diverging Color Maps for Scientific
+//             Visualization", ISVC 2009), meant for signed data such as curvature. Table: his
+//             published CoolWarmFloat33.csv, 33 entries, from (59,76,192) via (221,221,221)
+//             to (180,4,38).
+// Each table's source is cited in full in its own file, src/vis/colormap_<name>.cpp.
+//
+// Colour encoding. Every colour here is an RGB triple of floats in [0, 1] holding sRGB-encoded
+// DISPLAY values, exactly as the tables are published (they were designed as sRGB screen
+// colours). They are not linear light: the renderer writes them straight into its RGBA8 target
+// (x 255, rounded) with no transfer function, so a table entry appears on screen as published.
+// Interpolation between entries is likewise done on these encoded values, as matplotlib does.
+// Anything that wants to do lighting on a map colour in linear light must decode it first.
+//
+// Lookup (the per-fragment path). A map is a table of n >= 2 entries placed at t = i/(n-1);
+// for t in [0,1], x = t*(n-1), i = floor(x) (capped at n-2), f = x - i, and the colour is
+// (1-f)*entry[i] + f*entry[i+1] per channel, in float; so t = i/(n-1) gives entry i exactly.
+// t is clamped to [0, 1]; NaN gives `no_data_color` (neutral grey 0.5). Only +, -, *, /,
+// comparisons and float->int conversion are used, no libm function, so the result is
+// bit-identical on every IEEE-754 machine built without -ffast-math and without FMA
+// contraction (the project's flags).
+//
+// From value to t. `map(value, range)` first clamps the value to [lo, hi] (NaN stays NaN and
+// gives the no-data colour; +-inf clamp to the ends), then normalises it:
+//   Linear       (viridis, turbo, coolwarm)  t = (v - lo) / (hi - lo).
+//   ZeroCentred  (thesis)  t = 0.5 - 0.5 * (v / lo) for v < 0,  t = 0.5 + 0.5 * (v / hi) for
+//                v > 0,  t = 0.5 for v = 0; so lo -> 0, 0 -> 0.5, hi -> 1, each side linear.
+//                After clamping, v < 0 implies lo <= v < 0 (and v > 0 implies hi > 0), so no
+//                division by zero can occur. A range that does not straddle 0 simply uses one
+//                half of the map: [2, 5] gives t in [0.7, 1] (greenish blue to blue).
+// If the range is degenerate (not lo < hi, which value_range.hpp never produces), Linear maps
+// every non-NaN value to t = 0.5, and ZeroCentred proceeds as above (still well defined).
+//
+// The thesis ramp: what is kept of listing 5 and why.
+//   * Kept: three anchors, red (1,0,0) at the minimum, green (0,1,0) at 0, blue (0,0,1) at the
+//     maximum, linear in RGB on each side with val/min_gc and val/max_gc as the parameters —
+//     the listing's interpolation(), and its comments ("negative numbers until 0 -> map from red
+//     to green", "from green to blue, from 0 to positive"). So it is a 3-entry table
+//     {red, green, blue} looked up with the ZeroCentred normalisation above.
+//   * Dropped: the division of the colour by mean_negative_gc/5 (mean_positive_gc/5). Dividing a
+//     colour by a data-dependent scalar is not a colour map: it leaves [0, 1] (saturating or
+//     darkening the whole mesh depending on the data), flips sign for negative means, and is
+//     undefined for a zero mean. It reads as a draft contrast hack; choosing the range
+//     (`--range percentile:P`) is the principled way to get that contrast.
+//   * Fixed: the listing's negative branch, interpolation(red, green, val/min_gc), literally
+//     puts green at the minimum and red just below 0, so colours jump from red to green at 0.
+//     We follow its comment (red at the minimum, green at 0), which is continuous at 0 and
+//     matches section 3.4's "green for flat surfaces".
+#include <array>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <glm/glm.hpp>
+
+#include "baryviz/vis/value_range.hpp"
+
+namespace baryviz::vis {
+
+// One table entry, three floats (sRGB-encoded R, G, B in [0, 1]); a table is a contiguous
+// array of them, ready to upload as an RGB32F 1D texture.
+using Rgb = std::array<float, 3>;
+
+// The colour of a missing value (NaN), and of any region a mode marks as "no data".
+inline constexpr glm::vec3 no_data_color{0.5f, 0.5f, 0.5f};
+
+enum class Normalisation { Linear, ZeroCentred };
+
+class ColorMap {
+public:
+    ColorMap(std::string_view name, std::string_view citation, Normalisation normalisation,
+             std::span<const Rgb> table)
+        : name_(name), citation_(citation), normalisation_(normalisation), table_(table) {}
+
+    std::string_view name() const { return name_; }
+    // One line: who designed it and where the table comes from.
+    std::string_view citation() const { return citation_; }
+    Normalisation normalisation() const { return normalisation_; }
+    // The raw entries, entry i at t = i/(size-1). For a GPU backend: sampling a 1D texture of
+    // these with GL_LINEAR at coordinate (t*(size-1) + 0.5)/size reproduces `at(t)` up to the
+    // GPU's filtering precision.
+    std::span<const Rgb> table() const { return table_; }
+
+    // The colour at t (clamped to [0,1]); NaN -> no_data_color.
+    glm::vec3 at(float t) const;
+    // The t that `map` looks up for this value and range (NaN for NaN).
+    float normalise(float value, ValueRange range) const;
+    // at(normalise(value, range)).
+    glm::vec3 map(float value, ValueRange range) const;
+
+private:
+    std::string_view name_;
+    std::string_view citation_;
+    Normalisation normalisation_;
+    std::span<const Rgb> table_;
+};
+
+// The map of that name. Throws baryviz::InputError, listing the valid names, on any other.
+const ColorMap& colormap_by_name(std::string_view name);
+
+// All names, in the order of the table at the top of this file ("thesis" first).
+std::span<const std::string_view> colormap_names();
+
+// A GLSL (version 330) function `vec3 <function_name>(float t)` that performs the same lookup
+// with the table inlined as a const array (t clamped; NaN is the caller's business in GLSL,
+// where it cannot be tested portably). For the OpenGL backend.
+std::string glsl_colormap_function(const ColorMap& map, std::string_view function_name);
+
+// The raw published tables (prefer colormap_by_name(...).table()).
+namespace tables {
+std::span<const Rgb> thesis();    // 3 entries: red, green, blue
+std::span<const Rgb> viridis();   // 256 entries
+std::span<const Rgb> turbo();     // 256 entries
+std::span<const Rgb> coolwarm();  // 33 entries
+}  // namespace tables
+
+}  // namespace baryviz::vis

@@ -1,0 +1,90 @@
+// Colour-map lookup, the thesis ramp and the registry of named maps (see colormap.hpp).
+#include "baryviz/vis/colormap.hpp"
+
+#include <string>
+
+#include "baryviz/util/error.hpp"
+
+namespace baryviz::vis {
+
+namespace tables {
+namespace {
+// Thesis, listing 5: red at the minimum, green at 0, blue at the maximum.
+constexpr Rgb k_thesis[3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
+}  // namespace
+
+std::span<const Rgb> thesis() { return k_thesis; }
+}  // namespace tables
+
+glm::vec3 ColorMap::at(float t) const {
+    if (t != t) return no_data_color;  // NaN
+    if (t < 0.0f) t = 0.0f;
+    if (t > 1.0f) t = 1.0f;
+    const int last = static_cast<int>(table_.size()) - 1;  // >= 1
+    const float x = t * static_cast<float>(last);
+    int i = static_cast<int>(x);  // x >= 0: truncation is floor
+    if (i > last - 1) i = last - 1;
+    const float f = x - static_cast<float>(i);
+    const float g = 1.0f - f;
+    const Rgb& a = table_[static_cast<std::size_t>(i)];
+    const Rgb& b = table_[static_cast<std::size_t>(i) + 1];
+    return {g * a[0] + f * b[0], g * a[1] + f * b[1], g * a[2] + f * b[2]};
+}
+
+float ColorMap::normalise(float v, ValueRange range) const {
+    if (v != v) return v;  // NaN stays NaN: the no-data colour
+    const float lo = range.lo;
+    const float hi = range.hi;
+    if (normalisation_ == Normalisation::Linear) {
+        if (!(lo < hi)) return 0.5f;
+        if (v <= lo) return 0.0f;
+        if (v >= hi) return 1.0f;
+        return (v - lo) / (hi - lo);
+    }
+    // ZeroCentred: clamp to [lo, hi] first, so that v < 0 implies lo < 0 and v > 0 implies hi > 0.
+    if (v < lo) v = lo;
+    if (v > hi) v = hi;
+    if (v < 0.0f) return 0.5f - 0.5f * (v / lo);
+    if (v > 0.0f) return 0.5f + 0.5f * (v / hi);
+    return 0.5f;
+}
+
+glm::vec3 ColorMap::map(float value, ValueRange range) const { return at(normalise(value, range)); }
+
+namespace {
+
+constexpr std::string_view k_names[] = {"thesis", "viridis", "turbo", "coolwarm"};
+
+const ColorMap* all_maps() {
+    static const ColorMap maps[] = {
+        ColorMap("thesis",
+                 "Thesis listing 5: red at the minimum, green at 0, blue at the maximum, linear in RGB",
+                 Normalisation::ZeroCentred, tables::thesis()),
+        ColorMap("viridis", "viridis: Smith, van der Walt & Firing (2015), matplotlib table, CC0",
+                 Normalisation::Linear, tables::viridis()),
+        ColorMap("turbo", "Turbo: Mikhailov (2019), Google's turbo_srgb_floats, Apache-2.0",
+                 Normalisation::Linear, tables::turbo()),
+        ColorMap("coolwarm", "cool-warm: Moreland (2009), diverging, table CoolWarmFloat33",
+                 Normalisation::Linear, tables::coolwarm()),
+    };
+    return maps;
+}
+
+}  // namespace
+
+std::span<const std::string_view> colormap_names() { return k_names; }
+
+const ColorMap& colormap_by_name(std::string_view name) {
+    const ColorMap* maps = all_maps();
+    for (std::size_t i = 0; i < std::size(k_names); ++i) {
+        if (maps[i].name() == name) return maps[i];
+    }
+    std::string valid;
+    for (std::string_view n : k_names) {
+        if (!valid.empty()) valid += ", ";
+        valid += n;
+    }
+    throw InputError("unknown colour map \"" + std::string(name) + "\" (valid: " + valid + ")");
+}
+
+}  // namespace baryviz::vis
