@@ -38,9 +38,10 @@ std::string sha256_hex(std::span<const std::uint8_t> bytes);
 std::string sha256_hex(std::string_view bytes);
 
 // Digest of an image's raw pixels: the width*height*4 RGBA bytes, top row first, nothing else
-// (no width, height or header, so a manifest records the size beside it). This equals
-// `convert IMAGE.png -depth 8 rgba:- | sha256sum` and, unlike the digest of the PNG file, does not
-// change when a different zlib or stb version encodes the same pixels differently.
+// (no width, height or header, so a manifest records the size beside it) -- what any tool that
+// dumps the decoded RGBA8 samples gets, e.g. `convert IMAGE.png -depth 8 rgba:- | sha256sum`.
+// Unlike the digest of the PNG file, it does not change when another zlib or stb version
+// encodes the same pixels differently.
 std::string sha256_hex(const ImageRGBA8& image);
 
 // Hexadecimal digest of a whole file's bytes; throws InputError naming the file if it cannot be read.
