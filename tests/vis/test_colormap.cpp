@@ -110,7 +110,7 @@ TEST_CASE("lookup at t = i/(n-1) returns table entry i exactly") {
     }
 }
 
-TEST_CASE("t outside [0,1] is clamped; NaN gives the no-data grey") {
+TEST_CASE("t outside [0,1] is clamped and NaN gives the no-data grey") {
     for (std::string_view name : baryviz::vis::colormap_names()) {
         CAPTURE(name);
         const ColorMap& m = colormap_by_name(name);
