@@ -11,7 +11,8 @@
 //             Visualization", ISVC 2009), meant for signed data such as curvature. Table: his
 //             published CoolWarmFloat33.csv, 33 entries, from (59,76,192) via (221,221,221)
 //             to (180,4,38).
-// Each table's source is cited in full in its own file, src/vis/colormap_<name>.cpp.
+// Each published table's source and licence is cited in full in its own file,
+// src/vis/colormap_<name>.cpp; the thesis ramp's three entries are in src/vis/colormap.cpp.
 //
 // Colour encoding. Every colour here is an RGB triple of floats in [0, 1] holding sRGB-encoded
 // DISPLAY values, exactly as the tables are published (they were designed as sRGB screen
@@ -74,6 +75,8 @@ inline constexpr glm::vec3 no_data_color{0.5f, 0.5f, 0.5f};
 
 enum class Normalisation { Linear, ZeroCentred };
 
+// A named map. The registry's maps live for the whole program; one built by hand must not
+// outlive the name, citation and table it was given (it keeps views of them).
 class ColorMap {
 public:
     ColorMap(std::string_view name, std::string_view citation, Normalisation normalisation,
