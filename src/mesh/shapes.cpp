@@ -1,0 +1,122 @@
+// The shape catalogue and the "NAME[:p1,p2,...]" parser.
+#include "baryviz/mesh/shapes.hpp"
+#include "baryviz/mesh/text_scan.hpp"
+#include "baryviz/util/error.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace baryviz {
+
+std::string ShapeInfo::synopsis() const {
+    std::string s = name;
+    if (parameters.empty()) return s;
+    s += "[:";
+    for (std::size_t i = 0; i < parameters.size(); ++i) s += (i ? "," : "") + parameters[i].name;
+    return s + "]";
+}
+
+const std::vector<ShapeInfo>& shape_catalog() {
+    static const std::vector<ShapeInfo> catalog = {
+        {"icosphere", "unit sphere: subdivided icosahedron, 20*4^level faces, nearly uniform triangles", true,
+         {{"level", 3, 0, 9, true, "subdivision level (level 8: 1.3M faces)"}}},
+        {"uvsphere", "unit sphere: latitude/longitude grid, one vertex at each pole", true,
+         {{"stacks", 24, 2, 2048, true, "latitude bands"}, {"slices", 48, 3, 2048, true, "longitude segments"}}},
+        {"torus", "ring torus around the z axis", true,
+         {{"R", 1.0, 1e-6, 1e6, false, "major radius (centre of the tube)"},
+          {"r", 0.4, 1e-6, 1e6, false, "minor radius (of the tube), less than R"},
+          {"U", 96, 3, 4096, true, "segments around the z axis"},
+          {"V", 48, 3, 4096, true, "segments around the tube"}}},
+        {"genus2", "closed genus-2 surface: a slab with two holes, smoothed", true,
+         {{"k", 6, 1, 64, true, "quads per voxel edge before smoothing"}}},
+        {"cylinder", "open tube around the z axis, centred on the origin (two boundary loops)", false,
+         {{"r", 1.0, 1e-6, 1e6, false, "radius"},
+          {"h", 2.0, 1e-6, 1e6, false, "height"},
+          {"segments", 64, 3, 4096, true, "segments around"},
+          {"rings", 16, 1, 4096, true, "segments along the axis"}}},
+        {"saddle", "open patch z = c(x^2 - y^2)/2 over [-1,1]^2 (K = -c^2 at the origin; c = 0: a plane)", false,
+         {{"n", 32, 1, 4096, true, "quads per side"}, {"c", 1.0, -100, 100, false, "curvature scale"}}},
+        {"bumpy-sphere", "icosphere displaced radially: bumps and dents, K > 0 and K < 0 regions", true,
+         {{"level", 4, 0, 8, true, "subdivision level"},
+          {"amplitude", 0.15, 0.0, 0.5, false, "radial displacement relative to the radius"}}},
+        {"cube", "the cube [-1,1]^3 (Gaussian curvature pi/2 at each corner, 0 elsewhere)", true,
+         {{"n", 1, 1, 1024, true, "quads per side of each face"}}},
+    };
+    return catalog;
+}
+
+namespace {
+
+std::string format_value(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+
+}  // namespace
+
+Mesh make_shape(const std::string& spec) {
+    const auto colon = spec.find(':');
+    const std::string name = spec.substr(0, colon);
+    const ShapeInfo* info = nullptr;
+    for (const auto& s : shape_catalog()) {
+        if (s.name == name) info = &s;
+    }
+    if (!info) {
+        std::string names;
+        for (const auto& s : shape_catalog()) names += (names.empty() ? "" : ", ") + s.name;
+        throw InputError("unknown shape '" + name + "' (known: " + names + "; see 'baryviz shapes')");
+    }
+    std::vector<double> values;
+    for (const auto& p : info->parameters) values.push_back(p.default_value);
+    if (colon != std::string::npos) {
+        const std::string list = spec.substr(colon + 1);
+        std::size_t start = 0, index = 0;
+        for (;;) {
+            const auto comma = list.find(',', start);
+            const std::string text = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            if (index >= info->parameters.size()) {
+                throw InputError("shape '" + spec + "': too many parameters (usage: " + info->synopsis() + ")");
+            }
+            const auto& p = info->parameters[index];
+            const auto value = text_scan::parse_double(text);
+            if (!value || !std::isfinite(*value) || (p.integer && *value != std::floor(*value))) {
+                throw InputError("shape '" + spec + "': parameter " + p.name + " = '" + text + "' is not " +
+                                 (p.integer ? "an integer" : "a number"));
+            }
+            if (*value < p.min_value || *value > p.max_value) {
+                throw InputError("shape '" + spec + "': parameter " + p.name + " = " + text + " is outside [" +
+                                 format_value(p.min_value) + ", " + format_value(p.max_value) + "]");
+            }
+            values[index++] = *value;
+            if (comma == std::string::npos) break;
+            start = comma + 1;
+        }
+    }
+    auto integer = [&](std::size_t i) { return static_cast<int>(values[i]); };
+    Mesh m;
+    if (name == "icosphere") {
+        m = make_icosphere(integer(0));
+    } else if (name == "uvsphere") {
+        m = make_uv_sphere(integer(0), integer(1));
+    } else if (name == "torus") {
+        if (values[1] >= values[0]) {
+            throw InputError("shape '" + spec + "': the minor radius r must be smaller than the major radius R");
+        }
+        m = make_torus(values[0], values[1], integer(2), integer(3));
+    } else if (name == "genus2") {
+        m = make_genus2(integer(0));
+    } else if (name == "cylinder") {
+        m = make_cylinder(values[0], values[1], integer(2), integer(3));
+    } else if (name == "saddle") {
+        m = make_saddle(integer(0), values[1]);
+    } else if (name == "bumpy-sphere") {
+        m = make_bumpy_sphere(integer(0), values[1]);
+    } else if (name == "cube") {
+        m = make_cube(integer(0));
+    }
+    m.source = spec;
+    return m;
+}
+
+}  // namespace baryviz
