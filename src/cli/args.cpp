@@ -2,6 +2,7 @@
 
 #include "baryviz/util/error.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iostream>
@@ -41,7 +42,12 @@ bool ArgParser::parse(int argc, char** argv) {
     bool only_positionals = false;
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
-        if (only_positionals || arg.size() < 2 || arg[0] != '-' || (arg[1] != '-' && arg != "-h")) {
+        // "--name", "--name=value", or a declared short option such as "-o"; anything else
+        // (a file name, "-") is positional.
+        const bool declared_short = arg.size() == 2 && arg[0] == '-' && arg != "--" &&
+                                    (arg == "-h" || std::any_of(specs_.begin(), specs_.end(),
+                                                                [&](const Spec& s) { return s.name == arg; }));
+        if (only_positionals || (!declared_short && (arg.size() < 2 || arg.compare(0, 2, "--") != 0))) {
             positionals_.push_back(arg);
             continue;
         }

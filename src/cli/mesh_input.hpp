@@ -1,0 +1,15 @@
+#pragma once
+// The mesh a command works on: a file (MESH positional) or a built-in shape (--shape S).
+#include "args.hpp"
+
+#include "baryviz/mesh/mesh.hpp"
+
+namespace baryviz::cli {
+
+// Declares the MESH positional (optional), --shape and --weld.
+void add_mesh_input_options(ArgParser& parser);
+
+// Loads the file or builds the shape; exactly one of the two must be given (InputError otherwise).
+Mesh mesh_from_arguments(const ArgParser& parser);
+
+}  // namespace baryviz::cli

@@ -1,0 +1,98 @@
+// `baryviz render`: one mesh or shape, one mode, one PNG, with the reference pipeline.
+#include "args.hpp"
+#include "commands.hpp"
+#include "mesh_input.hpp"
+
+#include "baryviz/image/png.hpp"
+#include "baryviz/pipeline/fixed_point.hpp"
+#include "baryviz/util/error.hpp"
+#include "baryviz/vis/scene.hpp"
+
+#include <iostream>
+#include <sstream>
+
+namespace baryviz::cli {
+
+namespace {
+
+std::string mode_list() {
+    std::string s;
+    for (const auto& m : vis::render_modes()) s += "\n        " + std::string(m.name) + ": " + std::string(m.summary);
+    return s;
+}
+
+glm::vec4 parse_color(const std::string& flag, const std::string& text) {
+    std::vector<float> c;
+    std::stringstream in(text);
+    std::string part;
+    while (std::getline(in, part, ',')) c.push_back(static_cast<float>(parse_number(flag, part)));
+    if (c.size() != 3 && c.size() != 4) throw InputError(flag + ": expected R,G,B or R,G,B,A in [0,1], got '" + text + "'");
+    for (float v : c) {
+        if (v < 0.0f || v > 1.0f) throw InputError(flag + ": components must be in [0,1], got '" + text + "'");
+    }
+    return glm::vec4(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0f);
+}
+
+}  // namespace
+
+int run_render(int argc, char** argv) {
+    ArgParser p("render", "MESH|--shape S [options] -o OUT.png",
+                "Rasterizes a mesh with the bit-reproducible CPU reference pipeline and writes a PNG.");
+    add_mesh_input_options(p);
+    p.option("--mode", "MODE", "what to draw:" + mode_list(), "barycentric");
+    p.option("-o", "OUT.png", "output image (written to a temporary file, then renamed)");
+    p.option("--size", "WxH", "image size in pixels", "512x512");
+    p.option("--camera", "auto|window",
+             "auto: fit the bounding sphere in a 45° perspective view down −Z; window: vertex x, y are window "
+             "pixels (origin bottom-left), z is depth in [0,1]",
+             "auto");
+    p.option("--threads", "N", "worker threads, 0 = all cores (the image does not depend on it)", "0");
+    p.option("--tile-size", "N", "screen tile size in pixels, even, 2..1024 (the image does not depend on it)", "64");
+    p.option("--subpixel-bits", "N", "sub-pixel precision of vertex snapping, 1..12 (match your GPU's GL_SUBPIXEL_BITS)", "8");
+    p.option("--depth-test", "on|off", "depth test (less) and depth write", "on");
+    p.option("--cull", "none|back|front", "face culling; front faces are counter-clockwise", "none");
+    p.option("--background", "R,G,B[,A]", "clear colour, components in [0,1]", "0,0,0,1");
+    if (!p.parse(argc, argv)) return 0;
+
+    const std::string out = p.get("-o");
+    const auto [width, height] = parse_size("--size", p.get("--size"), kMaxFramebufferSide);
+    vis::Scene scene;
+    scene.width = width;
+    scene.height = height;
+    const std::string camera = p.get("--camera");
+    if (camera == "auto") {
+        scene.camera_mode = vis::CameraMode::automatic;
+    } else if (camera == "window") {
+        scene.camera_mode = vis::CameraMode::window;
+    } else {
+        throw InputError("--camera: expected auto or window, got '" + camera + "'");
+    }
+    scene.state.threads = static_cast<int>(p.get_int("--threads", 0, 1024));
+    scene.state.tile_size = static_cast<int>(p.get_int("--tile-size", 2, 1024));
+    scene.state.subpixel_bits = static_cast<int>(p.get_int("--subpixel-bits", kMinSubpixelBits, kMaxSubpixelBits));
+    const std::string depth = p.get("--depth-test");
+    if (depth != "on" && depth != "off") throw InputError("--depth-test: expected on or off, got '" + depth + "'");
+    scene.state.depth_test = depth == "on" ? DepthTest::less : DepthTest::off;
+    const std::string cull = p.get("--cull");
+    if (cull == "none") {
+        scene.state.cull = CullMode::none;
+    } else if (cull == "back") {
+        scene.state.cull = CullMode::back;
+    } else if (cull == "front") {
+        scene.state.cull = CullMode::front;
+    } else {
+        throw InputError("--cull: expected none, back or front, got '" + cull + "'");
+    }
+    scene.background = parse_color("--background", p.get("--background"));
+    const vis::RenderMode& mode = vis::render_mode_by_name(p.get("--mode"));
+
+    const Mesh mesh = mesh_from_arguments(p);
+    scene.mesh = &mesh;
+    const Framebuffer fb = vis::render(scene, mode);
+    write_png(out, fb.read_rgba8());
+    std::cout << "wrote " << out << " (" << width << "x" << height << ", mode " << mode.name << ", "
+              << mesh.triangle_count() << " triangles)\n";
+    return 0;
+}
+
+}  // namespace baryviz::cli

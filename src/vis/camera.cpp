@@ -1,0 +1,58 @@
+#include "baryviz/vis/camera.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+namespace baryviz::vis {
+
+Camera fit_camera(const Mesh& mesh, int width, int height) {
+    const BoundingBox box = bounding_box(mesh);
+    const glm::dvec3 centre = box.empty ? glm::dvec3(0.0) : 0.5 * (box.min + box.max);
+    double radius = 0.0;
+    for (const glm::dvec3& p : mesh.positions) radius = std::max(radius, glm::length(p - centre));
+    if (!(radius > 0.0)) radius = 1.0;
+
+    const double sqrt2 = std::sqrt(2.0);
+    const double sin_half_fov = std::sqrt(2.0 - sqrt2) / 2.0;  // sin 22.5°
+    const double cot_half_fov = sqrt2 + 1.0;                    // 1 / tan 22.5°
+    const double distance = radius / sin_half_fov;
+    const double near = 0.9 * (distance - radius), far = 1.1 * (distance + radius);
+    const double aspect = static_cast<double>(width) / height;
+
+    glm::dmat4 projection(0.0);
+    projection[0][0] = aspect >= 1.0 ? cot_half_fov / aspect : cot_half_fov;
+    projection[1][1] = aspect >= 1.0 ? cot_half_fov : cot_half_fov * aspect;
+    projection[2][2] = -(far + near) / (far - near);
+    projection[2][3] = -1.0;
+    projection[3][2] = -2.0 * far * near / (far - near);
+
+    const glm::dvec3 eye = centre + glm::dvec3(0.0, 0.0, distance);
+    glm::dmat4 view(1.0);
+    view[3] = glm::dvec4(-eye, 1.0);
+
+    Camera c;
+    c.view = glm::mat4(view);
+    c.projection = glm::mat4(projection);
+    c.view_projection = glm::mat4(projection * view);
+    c.eye = glm::vec3(eye);
+    return c;
+}
+
+Camera window_camera(int width, int height) {
+    // x_clip = x · 2/W − 1, y_clip = y · 2/H − 1, z_clip = 2z − 1, w = 1.
+    glm::mat4 m(1.0f);
+    m[0][0] = 2.0f / static_cast<float>(width);
+    m[1][1] = 2.0f / static_cast<float>(height);
+    m[2][2] = 2.0f;
+    m[3] = glm::vec4(-1.0f, -1.0f, -1.0f, 1.0f);
+    Camera c;
+    c.view_projection = m;
+    c.projection = m;
+    c.eye = glm::vec3(0.0f, 0.0f, 1.0e6f);
+    c.orthographic_window = true;
+    return c;
+}
+
+}  // namespace baryviz::vis
