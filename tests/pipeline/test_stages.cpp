@@ -1,0 +1,269 @@
+// The geometry stage (EmitVertex/EndPrimitive), quad derivatives, and the depth test.
+#include "window_triangles.hpp"
+
+#include <doctest/doctest.h>
+
+using namespace baryviz;
+
+namespace {
+
+const std::vector<glm::vec3> kTriangle = {{4.0f, 4.0f, 0.5f}, {60.0f, 8.0f, 0.5f}, {20.0f, 58.0f, 0.5f}};
+
+// Emits `copies` triangles per input triangle, copy k shifted right by k·dx pixels.
+struct CopyingGeometryShader {
+    using Output = ShaderVertex<>;
+    int copies;
+    float dx_clip;
+    void operator()(const std::array<ShaderVertex<>, 3>& in, std::uint32_t, Emitter<Output>& out) const {
+        for (int k = 0; k < copies; ++k) {
+            for (const auto& v : in) {
+                Output o = v;
+                o.position.x += static_cast<float>(k) * dx_clip;
+                out.emit_vertex(o);
+            }
+            out.end_primitive();
+        }
+    }
+};
+
+std::vector<int> draw_with_copies(int copies) {
+    const int size = 64;
+    std::vector<int> counts(size * size, 0), ids(size * size, -1);
+    Framebuffer fb(size, size);
+    RenderState state;
+    state.viewport = {0, 0, size, size};
+    state.depth_test = DepthTest::off;
+    draw(fb, state, test::WindowSpaceVertexShader{float(size), float(size)}, CopyingGeometryShader{copies, 0.25f},
+         test::CountingFragmentShader{size, &counts, &ids}, std::span<const glm::vec3>(kTriangle),
+         std::span<const std::uint32_t>(std::vector<std::uint32_t>{0, 1, 2}));
+    return counts;
+}
+
+// The thesis's listing 3 (geometry shader) and listing 4 (max-diagram fragment shader).
+struct ColorVarying {
+    glm::vec4 color;
+};
+using ColoredVertex = ShaderVertex<ColorVarying>;
+struct WedgeVaryings {
+    glm::vec3 coords;
+};
+struct WedgeColors {
+    std::array<glm::vec4, 3> wedge_color;
+};
+using WedgeVertex = ShaderVertex<WedgeVaryings, None, WedgeColors>;
+
+struct ColoredWindowVertexShader {
+    struct Input {
+        glm::vec3 position;
+        glm::vec4 color;
+    };
+    using Output = ColoredVertex;
+    float size;
+    Output operator()(const Input& in) const {
+        Output o;
+        o.position = glm::vec4(in.position.x * (2.0f / size) - 1.0f, in.position.y * (2.0f / size) - 1.0f, 0.0f, 1.0f);
+        o.smooth.color = in.color;
+        return o;
+    }
+};
+
+struct WedgeGeometryShader {  // listing 3
+    using Output = WedgeVertex;
+    void operator()(const std::array<ColoredVertex, 3>& in, std::uint32_t, Emitter<Output>& out) const {
+        const WedgeColors wedge{{in[0].smooth.color, in[1].smooth.color, in[2].smooth.color}};
+        const glm::vec3 corner[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        for (int i = 0; i < 3; ++i) out.emit_vertex({in[i].position, {corner[i]}, {}, wedge});
+        out.end_primitive();
+    }
+};
+
+struct MaxDiagramFragmentShader {  // listing 4
+    static constexpr bool uses_derivatives = false;
+    bool operator()(const Fragment<WedgeVertex>& f, glm::vec4& color) const {
+        const glm::vec3& c = f.smooth.coords;
+        const auto& w = f.flat.wedge_color;
+        if (c[0] > c[1]) {
+            color = c[0] > c[2] ? w[0] : w[2];
+        } else {
+            color = c[1] > c[2] ? w[1] : w[2];
+        }
+        return true;
+    }
+};
+
+// A linear function of window position as a noperspective varying, and its derivatives.
+struct Linear {
+    float f;
+};
+using LinearVertex = ShaderVertex<None, Linear>;
+struct LinearVertexShader {
+    using Input = glm::vec3;
+    using Output = LinearVertex;
+    float size;
+    Output operator()(const glm::vec3& p) const {
+        Output o;
+        o.position = glm::vec4(p.x * (2.0f / size) - 1.0f, p.y * (2.0f / size) - 1.0f, 0.0f, 1.0f);
+        o.noperspective.f = 2.0f * p.x + 3.0f * p.y;  // exact for these vertices
+        return o;
+    }
+};
+struct DerivativeCapture {
+    int width;
+    std::vector<glm::vec4>* out;  // (dFdx, dFdy, dFdxCoarse, dFdyCoarse)
+    std::vector<float>* value;
+    bool operator()(const Fragment<LinearVertex>& f, glm::vec4& color) const {
+        auto v = [](const Fragment<LinearVertex>& g) { return g.noperspective.f; };
+        const std::size_t i = static_cast<std::size_t>(f.frag_coord.y) * width + static_cast<std::size_t>(f.frag_coord.x);
+        (*out)[i] = glm::vec4(dFdx(f, v), dFdy(f, v), dFdxCoarse(f, v), dFdyCoarse(f, v));
+        (*value)[i] = f.noperspective.f;
+        color = glm::vec4(fwidth(f, v) / 5.0f);
+        return true;
+    }
+};
+
+struct ConstantColorShader {
+    static constexpr bool uses_derivatives = false;
+    glm::vec4 color;
+    bool operator()(const Fragment<ShaderVertex<>>&, glm::vec4& out) const {
+        out = color;
+        return true;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("the geometry stage can emit zero, one or two triangles per input triangle") {
+    const auto none = draw_with_copies(0), one = draw_with_copies(1), two = draw_with_copies(2);
+    int n1 = 0, n2 = 0, overlap = 0;
+    for (std::size_t p = 0; p < none.size(); ++p) {
+        REQUIRE(none[p] == 0);
+        n1 += one[p];
+        n2 += two[p];
+        overlap += two[p] == 2;
+    }
+    CHECK(n1 > 1000);
+    CHECK(n2 > n1);            // the shifted copy adds pixels...
+    CHECK(overlap > n1 / 2);   // ...and overlaps the first where they share ground
+    CHECK(n2 < 2 * n1);        // the copy is partly clipped by the viewport's right edge
+}
+
+TEST_CASE("listing 3 and 4 of the thesis: wedge colours through the geometry stage give a max diagram") {
+    const int size = 64;
+    const glm::vec4 red(1, 0, 0, 1), green(0, 1, 0, 1), blue(0, 0, 1, 1);
+    const std::vector<ColoredWindowVertexShader::Input> v = {
+        {kTriangle[0], red}, {kTriangle[1], green}, {kTriangle[2], blue}};
+    Framebuffer fb(size, size);
+    fb.clear(glm::vec4(0.0f));
+    RenderState state;
+    state.viewport = {0, 0, size, size};
+    draw(fb, state, ColoredWindowVertexShader{float(size)}, WedgeGeometryShader{}, MaxDiagramFragmentShader{},
+         std::span<const ColoredWindowVertexShader::Input>(v), std::span<const std::uint32_t>(std::vector<std::uint32_t>{0, 1, 2}));
+    // Each pixel shows the colour of the vertex whose barycentric coordinate is largest.
+    int counted[3] = {0, 0, 0};
+    auto cross = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); };
+    const glm::dvec2 a(kTriangle[0]), b(kTriangle[1]), c(kTriangle[2]);
+    const double area = cross(a, b, c);
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            const glm::vec4 got = fb.color(x, y);
+            if (got.a == 0.0f) continue;
+            const glm::dvec2 p(x + 0.5, y + 0.5);
+            const double l[3] = {cross(b, c, p) / area, cross(c, a, p) / area, cross(a, b, p) / area};
+            const int winner = (l[0] > l[1] && l[0] > l[2]) ? 0 : (l[1] > l[2] ? 1 : 2);
+            // Only judge pixels that are clearly in one region (ties are a float coin toss).
+            const double second = std::max({winner == 0 ? -1.0 : l[0], winner == 1 ? -1.0 : l[1], winner == 2 ? -1.0 : l[2]});
+            if (l[winner] - second < 1e-4) continue;
+            const glm::vec4 expected = winner == 0 ? red : (winner == 1 ? green : blue);
+            REQUIRE(got == expected);
+            ++counted[winner];
+        }
+    }
+    CHECK(counted[0] > 100);
+    CHECK(counted[1] > 100);
+    CHECK(counted[2] > 100);
+}
+
+TEST_CASE("quad derivatives of a linear function are exact, on helper lanes too") {
+    const int size = 64;
+    std::vector<glm::vec4> d(size * size, glm::vec4(-99.0f));
+    std::vector<float> value(size * size, 0.0f);
+    Framebuffer fb(size, size);
+    RenderState state;
+    state.viewport = {0, 0, size, size};
+    draw(fb, state, LinearVertexShader{float(size)}, DerivativeCapture{size, &d, &value},
+         std::span<const glm::vec3>(kTriangle), std::span<const std::uint32_t>(std::vector<std::uint32_t>{0, 1, 2}));
+    int checked = 0;
+    for (int p = 0; p < size * size; ++p) {
+        if (d[p].x == -99.0f) continue;
+        const int x = p % size, y = p / size;
+        CHECK(value[p] == 2.0f * (x + 0.5f) + 3.0f * (y + 0.5f));
+        CHECK(d[p] == glm::vec4(2.0f, 3.0f, 2.0f, 3.0f));
+        ++checked;
+    }
+    CHECK(checked > 1000);
+}
+
+TEST_CASE("depth test: less keeps the nearer fragment in either order, always and off keep the last") {
+    const int size = 16;
+    const std::vector<glm::vec3> v = {{0, 0, 0.25f}, {16, 0, 0.25f}, {0, 16, 0.25f},   // near, red
+                                      {0, 0, 0.75f}, {16, 0, 0.75f}, {0, 16, 0.75f}};  // far, green
+    auto run = [&](DepthTest test, bool near_first) {
+        Framebuffer fb(size, size);
+        fb.clear(glm::vec4(0.0f), 1.0f);
+        RenderState state;
+        state.viewport = {0, 0, size, size};
+        state.depth_test = test;
+        const test::WindowSpaceVertexShader vs{float(size), float(size)};
+        const std::vector<std::uint32_t> near_tri = {0, 1, 2}, far_tri = {3, 4, 5};
+        const auto& first = near_first ? near_tri : far_tri;
+        const auto& second = near_first ? far_tri : near_tri;
+        draw(fb, state, vs, ConstantColorShader{near_first ? glm::vec4(1, 0, 0, 1) : glm::vec4(0, 1, 0, 1)},
+             std::span<const glm::vec3>(v), std::span<const std::uint32_t>(first));
+        draw(fb, state, vs, ConstantColorShader{near_first ? glm::vec4(0, 1, 0, 1) : glm::vec4(1, 0, 0, 1)},
+             std::span<const glm::vec3>(v), std::span<const std::uint32_t>(second));
+        return std::pair{fb.color(2, 2), fb.depth(2, 2)};
+    };
+    const glm::vec4 red(1, 0, 0, 1), green(0, 1, 0, 1);
+    CHECK(run(DepthTest::less, true).first == red);
+    CHECK(run(DepthTest::less, false).first == red);
+    CHECK(run(DepthTest::less, false).second == 0.25f);
+    CHECK(run(DepthTest::less_equal, true).first == red);
+    CHECK(run(DepthTest::always, true).first == green);
+    CHECK(run(DepthTest::always, true).second == 0.75f);
+    CHECK(run(DepthTest::off, true).first == green);
+    CHECK(run(DepthTest::off, true).second == 1.0f);  // off: no depth writes
+}
+
+TEST_CASE("less versus less-equal on equal depth: the first or the last triangle wins") {
+    const int size = 8;
+    const std::vector<glm::vec3> v = {{0, 0, 0.5f}, {8, 0, 0.5f}, {0, 8, 0.5f}};
+    const std::vector<std::uint32_t> idx = {0, 1, 2};
+    for (DepthTest test : {DepthTest::less, DepthTest::less_equal}) {
+        Framebuffer fb(size, size);
+        fb.clear(glm::vec4(0.0f), 1.0f);
+        RenderState state;
+        state.viewport = {0, 0, size, size};
+        state.depth_test = test;
+        const test::WindowSpaceVertexShader vs{float(size), float(size)};
+        draw(fb, state, vs, ConstantColorShader{glm::vec4(1, 0, 0, 1)}, std::span<const glm::vec3>(v), std::span<const std::uint32_t>(idx));
+        draw(fb, state, vs, ConstantColorShader{glm::vec4(0, 0, 1, 1)}, std::span<const glm::vec3>(v), std::span<const std::uint32_t>(idx));
+        CHECK(fb.color(1, 1) == (test == DepthTest::less ? glm::vec4(1, 0, 0, 1) : glm::vec4(0, 0, 1, 1)));
+    }
+}
+
+TEST_CASE("unorm8 conversion clamps, rounds to nearest and maps NaN to 0; the float target keeps raw values") {
+    CHECK(unorm8_from_float(-0.5f) == 0);
+    CHECK(unorm8_from_float(0.0f) == 0);
+    CHECK(unorm8_from_float(1.0f / 255.0f) == 1);
+    CHECK(unorm8_from_float(0.5f) == 128);
+    CHECK(unorm8_from_float(0.499f) == 127);
+    CHECK(unorm8_from_float(1.0f) == 255);
+    CHECK(unorm8_from_float(7.0f) == 255);
+    CHECK(unorm8_from_float(std::numeric_limits<float>::quiet_NaN()) == 0);
+    for (int i = 0; i < 256; ++i) CHECK(unorm8_from_float(static_cast<float>(i) / 255.0f) == i);
+    Framebuffer f(2, 2, ColorFormat::rgba32f);
+    f.write_color(1, 0, glm::vec4(-3.5f, 0.25f, 1e6f, 2.0f));
+    CHECK(f.color(1, 0) == glm::vec4(-3.5f, 0.25f, 1e6f, 2.0f));
+    const auto raw = f.read_float();
+    CHECK(raw[1 * 2 + 1] == glm::vec4(-3.5f, 0.25f, 1e6f, 2.0f));  // bottom row is the last row read back
+}
