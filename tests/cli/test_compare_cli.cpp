@@ -2,6 +2,8 @@
 #include "baryviz/image/compare.hpp"
 #include "baryviz/image/png.hpp"
 
+#include "cli/cli_run.hpp"
+
 #include <doctest/doctest.h>
 
 #include <array>
@@ -17,47 +19,12 @@ using baryviz::ImageRGBA8;
 
 namespace {
 
-class ScratchDir {
-public:
-    ScratchDir() {
-        static std::atomic<int> counter{0};
-        path_ = std::filesystem::temp_directory_path() /
-                ("baryviz-compare-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-        std::filesystem::remove_all(path_);
-        std::filesystem::create_directories(path_);
-    }
-    ~ScratchDir() {
-        std::error_code ignored;
-        std::filesystem::remove_all(path_, ignored);
-    }
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
+using baryviz::test::contains;
+using baryviz::test::quote;
+using baryviz::test::Run;
+using baryviz::test::ScratchDir;
 
-private:
-    std::filesystem::path path_;
-};
-
-struct Run {
-    int status = -1;
-    std::string output;  // stdout and stderr together
-};
-
-// Runs `baryviz compare <arguments>` through the shell.
-Run run_compare(const std::string& arguments) {
-    const std::string command = std::string("'") + BARYVIZ_CLI_PATH + "' compare " + arguments + " 2>&1";
-    Run run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    char buffer[4096];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, n);
-    const int raw = ::pclose(pipe);
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return run;
-}
-
-std::string quote(const std::string& path) { return "'" + path + "'"; }
-
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+Run run_compare(const std::string& arguments) { return baryviz::test::run_baryviz("compare " + arguments); }
 
 ImageRGBA8 filled(int width, int height, std::array<std::uint8_t, 4> colour) {
     ImageRGBA8 image(width, height);
