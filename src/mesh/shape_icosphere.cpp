@@ -58,10 +58,11 @@ Mesh make_icosphere(int level) {
 }
 
 double bumpy_sphere_bump(double x, double y, double z) {
-    // One bump per octant where xyz > 0 and one dent where xyz < 0 (a product of sines, scaled to
-    // ±1 on the octant diagonals), smooth, and strong enough that the
-    // troughs between bumps are saddles (negative Gaussian curvature).
-    return std::sin(3.0 * x) * std::sin(3.0 * y) * std::sin(3.0 * z) / (std::sin(3.0 / std::sqrt(3.0)) * std::sin(3.0 / std::sqrt(3.0)) * std::sin(3.0 / std::sqrt(3.0)));
+    // A product of sines of frequency ω = 4, in [−1, 1]: bumps and dents alternating over the
+    // sphere, smooth, and steep enough that the ridges between them are saddles (negative
+    // Gaussian curvature) for the default amplitude.
+    constexpr double omega = 4.0;
+    return std::sin(omega * x) * std::sin(omega * y) * std::sin(omega * z);
 }
 
 Mesh make_bumpy_sphere(int level, double amplitude) {

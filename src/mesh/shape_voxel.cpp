@@ -80,7 +80,7 @@ Mesh make_genus2(int k) {
     Mesh m = voxel_surface(voxels, k);
     // Taubin smoothing with the uniform (umbrella) Laplacian; Jacobi updates in vertex order.
     const MeshTopology topo = build_topology(m);
-    const int iterations = 10 * k;
+    const int iterations = 40 * k;
     std::vector<glm::dvec3> delta(m.positions.size());
     for (int it = 0; it < 2 * iterations; ++it) {
         const double factor = (it % 2 == 0) ? 0.5 : -0.53;

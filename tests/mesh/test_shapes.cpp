@@ -49,7 +49,8 @@ TEST_CASE("shapes: every catalogue entry builds, is clean and has the expected t
     REQUIRE(shape_catalog().size() == std::size(expected));
     for (std::size_t i = 0; i < std::size(expected); ++i) {
         const auto& e = expected[i];
-        CAPTURE(e.spec);
+        const std::string spec = e.spec;
+        CAPTURE(spec);
         CHECK(shape_catalog()[i].name == e.spec);
         CHECK(shape_catalog()[i].closed == e.closed);
         const Mesh m = make_shape(e.spec);
@@ -72,7 +73,7 @@ TEST_CASE("shapes: every catalogue entry builds, is clean and has the expected t
 }
 
 TEST_CASE("shapes: spheres have unit-length positions and outward faces") {
-    for (const char* spec : {"icosphere:4", "uvsphere:16,32", "bumpy-sphere:3,0"}) {
+    for (const std::string spec : {"icosphere:4", "uvsphere:16,32", "bumpy-sphere:3,0"}) {
         CAPTURE(spec);
         const Mesh m = make_shape(spec);
         for (const auto& p : m.positions) CHECK(glm::length(p) == doctest::Approx(1.0).epsilon(1e-15));
