@@ -5,5 +5,8 @@ namespace baryviz::cli {
 
 int run_render(int argc, char** argv);
 int run_compare(int argc, char** argv);
+int run_info(int argc, char** argv);
+int run_shapes(int argc, char** argv);
+int run_curvature(int argc, char** argv);
 
 }  // namespace baryviz::cli

@@ -22,6 +22,9 @@ struct Command {
 const Command kCommands[] = {
     {"render", "rasterize a mesh or built-in shape to a PNG with the reference pipeline", baryviz::cli::run_render},
     {"compare", "diff two PNG images (bitwise, thresholds, position tolerance, heatmap)", baryviz::cli::run_compare},
+    {"info", "print a mesh's counts, topology (boundaries, genus, non-manifold parts) and bounding box", baryviz::cli::run_info},
+    {"shapes", "list the built-in shapes (--shape NAME[:params]) and their parameters", baryviz::cli::run_shapes},
+    {"curvature", "Gaussian, mean and principal curvature per vertex or edge, as CSV, with a summary", baryviz::cli::run_curvature},
 };
 
 void print_usage(std::ostream& out) {
