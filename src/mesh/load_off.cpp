@@ -5,6 +5,7 @@
 #include "baryviz/mesh/text_scan.hpp"
 #include "baryviz/util/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -63,7 +64,8 @@ Mesh load_off(const std::string& path) {
 
     Mesh mesh;
     mesh.source = path;
-    mesh.positions.reserve(static_cast<std::size_t>(std::min<long long>(nv, 1 << 24)));
+    // Every vertex line takes at least 6 bytes: a lying header cannot make us reserve more.
+    mesh.positions.reserve(static_cast<std::size_t>(std::min<long long>(nv, static_cast<long long>(text.size() / 6 + 1))));
     for (long long v = 0; v < nv; ++v) {
         if (!next_content_line(lines, line)) {
             throw InputError(path + ": unexpected end of file after " + std::to_string(v) + " of " +

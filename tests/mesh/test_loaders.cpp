@@ -325,3 +325,34 @@ TEST_CASE("validate_mesh: meshes built in code") {
     m.corner_uvs.resize(2);
     CHECK(input_error([&] { validate_mesh(m); }).find("texture coordinates") != std::string::npos);
 }
+
+TEST_CASE("OBJ: v//n corners, a polygon, and welding that collapses a face") {
+    ScratchDir dir("obj");
+    const std::string text =
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 1.5 0\nvn 0 0 1\n"
+        "f 1//1 2//1 3//1 5//1 4//1\n";
+    const Mesh m = load_mesh(dir.write("poly.obj", text));
+    CHECK(m.triangles.size() == 3);
+    CHECK(m.corner_normals.size() == 9);
+    CHECK(m.corner_uvs.empty());
+    const auto t = build_topology(m);
+    CHECK(t.boundary_loops.size() == 1);
+    CHECK(t.boundary_loops[0].size() == 5);
+    // A sliver whose two vertices share a position disappears when welded.
+    const std::string sliver = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 0 0\nf 1 2 3\nf 2 4 3\n";
+    const auto path = dir.write("sliver.obj", sliver);
+    CHECK(load_mesh(path).triangles.size() == 2);
+    const Mesh welded = load_mesh(path, LoadOptions{true});
+    CHECK(welded.triangles.size() == 1);
+    CHECK(welded.positions.size() == 3);
+    // Welding every face away leaves an empty mesh: an error, not an empty result.
+    const auto all = dir.write("all.obj", "v 0 0 0\nv 0 0 0\nv 1 0 0\nf 1 2 3\n");
+    CHECK(input_error([&] { load_mesh(all, LoadOptions{true}); }).find("no faces") != std::string::npos);
+}
+
+TEST_CASE("OFF: a header that promises more vertices than the file holds") {
+    ScratchDir dir("off");
+    const auto path = dir.write("liar.off", "OFF\n4000000000 1 0\n0 0 0\n");
+    CHECK(input_error([&] { load_mesh(path); }).find("unexpected end of file after 1 of 4000000000 vertices") !=
+          std::string::npos);
+}
