@@ -2,6 +2,7 @@
 
 #include "baryviz/mesh/load.hpp"
 #include "baryviz/mesh/shapes.hpp"
+#include "baryviz/mesh/weld.hpp"
 #include "baryviz/util/error.hpp"
 
 namespace baryviz::cli {
@@ -21,6 +22,7 @@ Mesh mesh_from_arguments(const ArgParser& parser) {
     options.weld = parser.has("--weld");
     if (file) return load_mesh(*file, options);
     Mesh mesh = make_shape(parser.get("--shape"));
+    if (options.weld) weld_vertices(mesh);
     return mesh;
 }
 

@@ -22,7 +22,8 @@ TEST_CASE("shared meshes: topology matches the README table") {
     REQUIRE(table.count("vertices in file") == 1);
     const auto& names = table.at("vertices in file");
     REQUIRE(names.size() == 3);
-    for (const auto& [name, unused] : names) {
+    for (const auto& entry : names) {
+        const std::string name = entry.first;  // a copy: Clang 14 cannot capture structured bindings
         CAPTURE(name);
         const auto path = dir / (name + ".obj");
         if (!std::filesystem::exists(path)) {
