@@ -152,7 +152,9 @@ TEST_CASE("mixed areas of the shared scans match the README (where present)") {
     const char* tiny = "vertices with A_mixed ≤ 1.19e−7 (MeshLab writes 0 there)";
     REQUIRE(table.count(min_median) == 1);
     REQUIRE(table.count(tiny) == 1);
-    for (const auto& [name, cell] : table.at(min_median)) {
+    for (const auto& entry : table.at(min_median)) {
+        const std::string name = entry.first;  // copies: Clang 14 cannot capture structured bindings
+        const auto& cell = entry.second;
         const auto path = dir / (name + ".obj");
         if (!std::filesystem::exists(path)) continue;
         CAPTURE(name);
