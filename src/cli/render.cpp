@@ -2,6 +2,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "mesh_input.hpp"
+#include "scene_options.hpp"
 
 #include "baryviz/image/png.hpp"
 #include "baryviz/pipeline/fixed_point.hpp"
@@ -17,7 +18,7 @@ namespace {
 
 std::string mode_list() {
     std::string s;
-    for (const auto& m : vis::render_modes()) s += "\n        " + std::string(m.name) + ": " + std::string(m.summary);
+    for (const auto& m : vis::render_modes()) s += "\n        " + std::string(m.name) + ": " + std::string(m.summary) + " [" + std::string(m.citation) + "]";
     return s;
 }
 
@@ -52,6 +53,7 @@ int run_render(int argc, char** argv) {
     p.option("--depth-test", "on|off", "depth test (less) and depth write", "on");
     p.option("--cull", "none|back|front", "face culling; front faces are counter-clockwise", "none");
     p.option("--background", "R,G,B[,A]", "clear colour, components in [0,1]", "0,0,0,1");
+    add_scene_options(p);
     if (!p.parse(argc, argv)) return 0;
 
     const std::string out = p.get("-o");
@@ -87,11 +89,16 @@ int run_render(int argc, char** argv) {
     const vis::RenderMode& mode = vis::render_mode_by_name(p.get("--mode"));
 
     const Mesh mesh = mesh_from_arguments(p);
+    const vis::MeshGeometry geometry = vis::build_mesh_geometry(mesh);
     scene.mesh = &mesh;
-    const Framebuffer fb = vis::render(scene, mode);
-    write_png(out, fb.read_rgba8());
-    std::cout << "wrote " << out << " (" << width << "x" << height << ", mode " << mode.name << ", "
-              << mesh.triangle_count() << " triangles)\n";
+    scene.geometry = &geometry;
+    apply_scene_options(p, mode, geometry, scene);
+    if (scene.colorbar && !scene.data) throw InputError("--colorbar needs data (mode " + std::string(mode.name) + " shows none)");
+    const ImageRGBA8 image = vis::render_image(scene, mode);
+    write_png(out, image);
+    std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ", mode " << mode.name;
+    if (scene.data) std::cout << ", " << vis::to_string(scene.data->element) << " data " << scene.data->name;
+    std::cout << ", " << mesh.triangle_count() << " triangles)\n";
     return 0;
 }
 

@@ -1,12 +1,35 @@
 #pragma once
 // A scene: everything that decides an image, in one description that both backends read
 // (the CPU reference here, the OpenGL backend of issue 5): mesh, camera, image size, fixed-
-// function state, background, and the mode with its options.
+// function state, background, lights, the data and how it is coloured, and the overlays.
+//
+// The modes (render_modes(), listed with `baryviz render --help`) and what they implement:
+//   barycentric, primitive-id, depth   debug modes (shaders/debug.hpp)
+//   interpolate          §1.4  per-vertex data (or colours) linearly interpolated
+//   flat                 §1.5  Phong lighting with the face normal at the centroid
+//   gouraud              §1.6  Phong lighting per vertex, colours interpolated
+//   phong                §1.3  the full Phong model per fragment
+//   max-diagram          §3.1, listing 1      colour of the corner with the largest λ
+//   vertex-flat          §3.2, listings 2–4   lighting per vertex, constant over its max-diagram region
+//   curvature-constant   §3.4, listing 5      vertex (or corner) data constant over max-diagram regions
+//   curvature-gouraud    §3.5                 vertex data interpolated
+//   edge-regions         edge (or halfedge) data over the region of the edge opposite the smallest λ
+//   edge-linear          edge data as the Crouzeix–Raviart interpolant Σ f_e·(1 − 2λ_opposite(e))
+//   face-flat            face data constant per triangle
+// Each has its shaders in include/baryviz/vis/shaders/<mode>.hpp and its draw function in
+// src/vis/mode_<mode>.cpp.
+#include "baryviz/image/image.hpp"
 #include "baryviz/mesh/mesh.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/pipeline/render_state.hpp"
 #include "baryviz/vis/camera.hpp"
+#include "baryviz/vis/colormap.hpp"
+#include "baryviz/vis/element_data.hpp"
+#include "baryviz/vis/lighting.hpp"
+#include "baryviz/vis/mesh_geometry.hpp"
+#include "baryviz/vis/value_range.hpp"
 
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -17,22 +40,71 @@ namespace baryviz::vis {
 
 enum class CameraMode { automatic, window };
 
+// Which quantity the interpolated modes interpolate (issue 4):
+//   value   the data value is interpolated and the colour map applied per fragment, so every
+//           pixel shows a colour of the map (the default);
+//   colour  the thesis's route (listing 5, §3.5): each vertex's colour is looked up in the vertex
+//           shader and the colours are interpolated (mixtures of map colours may be off the map).
+enum class InterpolationRoute { value, colour };
+
 struct Scene {
     const Mesh* mesh = nullptr;
+    // Optional: topology and curvature built once by the caller (mesh_geometry.hpp). When null,
+    // render() builds them itself. Must belong to `mesh`.
+    const MeshGeometry* geometry = nullptr;
     int width = 512, height = 512;
     CameraMode camera_mode = CameraMode::automatic;
     glm::vec4 background{0.0f, 0.0f, 0.0f, 1.0f};
     RenderState state;  // viewport is set from width/height by render()
+
+    // --- Data (the data modes) ----------------------------------------------------------------
+    // The values and the element they live on (element_data.hpp); none for the lighting modes.
+    std::optional<ElementData> data;
+    bool average_to_vertices = false;  // turn edge/halfedge/corner/face data into vertex data first
+    InterpolationRoute interpolation = InterpolationRoute::value;
+    // Colour map by name (colormap.hpp); empty = automatic: coolwarm when the displayed range
+    // has both signs, viridis otherwise.
+    std::string colormap;
+    // Display range (value_range.hpp); none = automatic: percentile:98 when the data have both
+    // signs (curvature has outliers), min-max otherwise.
+    std::optional<RangeSpec> range;
+
+    // --- Lighting -----------------------------------------------------------------------------
+    Lighting lighting;
+    bool lit = true;  // data modes: modulate the data colour by diffuse light (false: --unlit)
+
+    // --- Overlays -----------------------------------------------------------------------------
+    bool wireframe = false;
+    float wireframe_width = 1.0f;  // pixels
+    bool borders = false;          // region modes: a line along every region border
+    bool antialias = true;         // region modes: blend colours across region borders over a pixel
+    int isolines = 0;              // interpolated modes: N isolines inside the display range
+    bool colorbar = false;         // render_image(): append a legend with ticks and a histogram
 };
 
 // The camera a scene implies.
 Camera scene_camera(const Scene& scene);
+
+// What a mode does with data.
+enum class DataUse {
+    none,      // a lighting or debug mode: --data is an error
+    optional,  // interpolate: vertex colours (from the normals) without data
+    required,  // the data modes
+};
+
+// Bit set of Element values a mode accepts (after --average-to-vertices).
+constexpr unsigned element_bit(Element e) { return 1u << static_cast<unsigned>(e); }
 
 struct RenderMode {
     std::string_view name;
     std::string_view summary;   // one line, for --help
     std::string_view citation;  // where the technique is specified
     void (*draw)(const Scene& scene, const Camera& camera, Framebuffer& fb);
+    DataUse data = DataUse::none;
+    unsigned elements = 0;             // accepted data elements (element_bit), when data != none
+    std::string_view default_data;     // the built-in quantity used when the user names none
+    bool interpolated = false;         // --isolines applies
+    bool regions = false;              // --borders and --antialias apply
 };
 
 // Every mode, in the order --help and the gallery list them.
@@ -41,7 +113,29 @@ std::span<const RenderMode> render_modes();
 // Throws InputError listing the valid names for an unknown one.
 const RenderMode& render_mode_by_name(std::string_view name);
 
+// Throws InputError (one line) when the scene does not fit the mode: data missing or given to a
+// mode without data, data on an element the mode does not show (with a hint at the modes that
+// do), a data count that does not match the mesh, --isolines on a region mode, and so on.
+void validate_scene(const Scene& scene, const RenderMode& mode);
+
+// The data as the mode draws it: averaged to vertices when the scene asks for it.
+ElementData displayed_data(const Scene& scene, const MeshGeometry& geometry);
+
+// How the scene's data are coloured: the display range computed from the displayed data and the
+// colour map (both resolved from "automatic" where the scene leaves them open).
+struct DataColouring {
+    ValueRange range;
+    const ColorMap* map = nullptr;
+    ComputedRange computed;  // what compute_range reported
+};
+DataColouring data_colouring(const Scene& scene, const ElementData& displayed);
+
 // Clears a framebuffer of the scene's size to its background and draws the mode into it.
+// Validates first (validate_scene).
 Framebuffer render(const Scene& scene, const RenderMode& mode);
+
+// render() read back in PNG layout, with the colour bar appended when scene.colorbar is set
+// (colorbar.hpp); the image is then wider than scene.width.
+ImageRGBA8 render_image(const Scene& scene, const RenderMode& mode);
 
 }  // namespace baryviz::vis

@@ -1,0 +1,20 @@
+#pragma once
+// What the visualization modes derive from a mesh once: topology, per-element geometry and
+// curvature (geometry/curvature.hpp). Building it is the expensive part of a render; a caller
+// that draws the same mesh many times (the gallery) builds it once and hands it to every Scene.
+#include "baryviz/geometry/curvature.hpp"
+#include "baryviz/mesh/mesh.hpp"
+#include "baryviz/mesh/topology.hpp"
+
+namespace baryviz::vis {
+
+struct MeshGeometry {
+    const Mesh* mesh = nullptr;  // the mesh it was built from (not owned)
+    MeshTopology topology;
+    Curvature curvature;  // mixed areas, edge-based mean curvature (the thesis's §1.8)
+};
+
+// Validates the mesh (mesh/mesh.hpp's validate_mesh, InputError on failure) and builds the rest.
+MeshGeometry build_mesh_geometry(const Mesh& mesh);
+
+}  // namespace baryviz::vis

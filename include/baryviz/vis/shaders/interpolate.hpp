@@ -1,0 +1,79 @@
+#pragma once
+// Mode `interpolate` — linear interpolation of per-vertex data or colours (thesis §1.4): "passing
+// three attributes (colors) for each vertex of a triangle. OpenGL will interpolate linearly".
+//
+//   value route (default): the vertex shader passes the value; the rasterizer interpolates it
+//     (perspective-correct, GLSL `smooth`); the fragment shader applies the colour map, so every
+//     pixel shows a colour that is on the map.
+//   colour route (`--interpolate colour`, the thesis's listing 5 route): the vertex shader looks
+//     the colour up and the colours are interpolated.
+//   no data: the per-vertex colours of the vertex buffer (the vertex normal as 0.5 + 0.5·n).
+//
+// Missing values (NaN, e.g. curvature at boundary vertices): the shader interpolates
+// known·value and known (1 where there is a value, 0 where not). Where the known weight is at
+// least 1/2 the value is the mean of the known corners, Σ known_i λ_i f_i / Σ known_i λ_i;
+// elsewhere, the half of the triangle nearest the unknown corners, the fragment is "no data".
+// With all corners known this is exactly the linear interpolant (the weight is exactly 1).
+#include "baryviz/vis/shaders/surface.hpp"
+
+namespace baryviz::vis {
+
+// out: world position and normal, known·value, known, and a colour.
+struct InterpolateVaryings {
+    glm::vec3 world_position;
+    glm::vec3 world_normal;
+    float known_value;  // value where known, else 0
+    float known;        // 1 where known, else 0
+    glm::vec3 colour;   // the colour route's vertex colour, or the buffer's colour without data
+};
+using InterpolateVertex = ShaderVertex<InterpolateVaryings>;
+
+enum class InterpolateSource { value, vertex_colour, buffer_colour };
+
+struct InterpolateVertexShader {
+    using Input = SurfaceVertex;
+    using Output = InterpolateVertex;
+    glm::mat4 view_projection;
+    InterpolateSource source = InterpolateSource::value;
+    const ColorMap* map = nullptr;  // for the colour route
+    ValueRange range;
+    Output operator()(const SurfaceVertex& in) const {
+        Output o;
+        o.position = clip_position(view_projection, in.position);
+        o.smooth.world_position = in.position;
+        o.smooth.world_normal = in.normal;
+        const bool known = !is_nan(in.value);
+        o.smooth.known_value = known ? in.value : 0.0f;
+        o.smooth.known = known ? 1.0f : 0.0f;
+        if (source == InterpolateSource::vertex_colour) {
+            o.smooth.colour = map->map(in.value, range);  // listing 5: vertex_color = get_result_color_gc()
+        } else {
+            o.smooth.colour = in.colour;
+        }
+        return o;
+    }
+};
+
+// The interpolated value at a fragment (NaN = no data), see the file comment.
+inline float interpolated_value(const Fragment<InterpolateVertex>& f) {
+    if (!(f.smooth.known >= 0.5f)) return std::numeric_limits<float>::quiet_NaN();
+    return f.smooth.known_value / f.smooth.known;
+}
+
+struct InterpolateFragmentShader {
+    DataUniforms u;
+    InterpolateSource source = InterpolateSource::value;
+    bool operator()(const Fragment<InterpolateVertex>& f, glm::vec4& out) const {
+        const float value = interpolated_value(f);
+        glm::vec3 colour = source == InterpolateSource::value ? u.colour_of(value) : f.smooth.colour;
+        colour = u.shade(colour, f.smooth.world_position, f.smooth.world_normal);
+        if (source != InterpolateSource::buffer_colour) {
+            const float iso = isoline_coverage(f, u.overlay, interpolated_value);
+            colour = mix3(colour, u.overlay.isoline_colour, iso * u.overlay.isoline_opacity);
+        }
+        out = glm::vec4(apply_wireframe(f, u.overlay, colour), 1.0f);
+        return true;
+    }
+};
+
+}  // namespace baryviz::vis

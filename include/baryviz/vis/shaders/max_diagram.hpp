@@ -1,0 +1,58 @@
+#pragma once
+// Mode `max-diagram` — the max diagram, vertex-based areas (thesis §3.1, listing 1): every pixel
+// takes the colour of the corner whose barycentric coordinate is largest, blue for the first
+// corner, green for the second, red for the third, exactly as listing 1 writes them (ties go to
+// the else branch, red, as there). The regions are the cells vertex–edge midpoint–centroid–edge
+// midpoint, one third of the triangle's area each.
+//
+// Stages: a vertex shader passing position and normal; the region geometry stage of listing 3
+// (surface.hpp, WedgeGeometryShader) that emits `coords`; the fragment shader of listing 1,
+// followed by the shared region finish (border blend, lighting, border lines, wireframe).
+#include "baryviz/vis/shaders/surface.hpp"
+
+namespace baryviz::vis {
+
+// Position and normal through; no per-vertex payload.
+struct RegionVertexShader {
+    using Input = SurfaceVertex;
+    using Output = RegionInputVertex;
+    glm::mat4 view_projection;
+    Output operator()(const SurfaceVertex& in) const {
+        Output o;
+        o.position = clip_position(view_projection, in.position);
+        o.smooth.world_position = in.position;
+        o.smooth.world_normal = in.normal;
+        o.flat.colour = in.colour;
+        o.flat.value = in.value;
+        return o;
+    }
+};
+
+// Listing 1's three colours, indexed by corner.
+inline glm::vec3 max_diagram_colour(int corner) {
+    constexpr glm::vec3 blue(0.0f, 0.0f, 1.0f), green(0.0f, 1.0f, 0.0f), red(1.0f, 0.0f, 0.0f);
+    return corner == 0 ? blue : corner == 1 ? green : red;
+}
+
+// Listing 1 literally: the same decision as max_diagram_corner, written as the listing does.
+inline int listing1_corner(const glm::vec3& coords) {
+    if (coords.x > coords.y && coords.x > coords.z) return 0;  // blue
+    if (coords.y > coords.x && coords.y > coords.z) return 1;  // green
+    return 2;                                                   // red
+}
+
+struct MaxDiagramFragmentShader {
+    DataUniforms u;
+    bool operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
+        const glm::vec3& coords = f.smooth.coords;
+        const int corner = listing1_corner(coords);
+        const int other = runner_up_corner(coords, corner);
+        const float border = region_border_distance(f, corner, other);
+        const glm::vec3 colour =
+            finish_region(f, u, max_diagram_colour(corner), max_diagram_colour(other), border, true);
+        out = glm::vec4(colour, 1.0f);
+        return true;
+    }
+};
+
+}  // namespace baryviz::vis

@@ -1,0 +1,99 @@
+#pragma once
+// Anti-aliased lines and region borders for the fragment shaders, from barycentric coordinates
+// (or data values) and their screen-space derivatives, so that every line is the same number of
+// PIXELS wide wherever it is and however the triangle is foreshortened.
+//
+// The recipe (Bærentzen, Munk-Lund, Gjøl, Larsen, "Two Methods for Antialiased Wireframe
+// Drawing with Hidden Line Removal", SCCG 2008; the usual GLSL `fwidth` wireframe): a quantity
+// q that is 0 on the line and changes linearly across it is turned into a distance in pixels,
+// d = |q| / fwidth(q), and the line covers the fraction of the pixel given by a ramp of d:
+//   coverage(d) = S(clamp(w/2 + 1/2 − d, 0, 1)),  S(t) = t²(3 − 2t)  (smoothstep's polynomial)
+// i.e. a box filter of a line w pixels wide over a 1-pixel footprint, smoothed. Region steps
+// (two colours meeting along a border) are blended the same way: the winner's weight is
+// clamp(1/2 + d, 0, 1), so the colour changes across one pixel instead of in a jagged stair.
+//
+// Plain arithmetic only (no libm), NaN-safe: a NaN distance draws no line.
+#include "baryviz/pipeline/shader.hpp"
+#include "baryviz/vis/value_range.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <glm/glm.hpp>
+
+namespace baryviz::vis {
+
+// clamp(x, 0, 1) with NaN -> 0.
+inline float saturate(float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; }
+
+// smoothstep's Hermite polynomial on t in [0, 1].
+inline float smooth_ramp(float t) { return t * t * (3.0f - 2.0f * t); }
+
+// |q| / width in pixels; width is fwidth(q). A zero width means q does not change across the
+// pixel: the distance is then 0 on the line and "far" off it.
+inline float pixel_distance(float q, float width) {
+    const float a = std::fabs(q);
+    if (width > 0.0f) return a / width;
+    return a > 0.0f ? std::numeric_limits<float>::infinity() : 0.0f;
+}
+
+// Coverage of a line `width_px` wide by a pixel whose centre is `distance_px` from its middle.
+inline float line_coverage(float distance_px, float width_px) {
+    return smooth_ramp(saturate(0.5f * width_px + 0.5f - distance_px));
+}
+
+// Weight of the region a pixel lies in, against its neighbour across the border at distance
+// `distance_px` (≥ 0 inside the region): 1/2 on the border, 1 from half a pixel inside.
+inline float region_weight(float distance_px) {
+    if (!(distance_px >= 0.0f)) return 0.5f;  // NaN: exactly on a degenerate border
+    return saturate(0.5f + distance_px);
+}
+
+inline glm::vec3 mix3(const glm::vec3& a, const glm::vec3& b, float t) { return a + (b - a) * t; }
+
+// Distance in pixels to the nearest triangle edge, from the window-space barycentrics (linear in
+// the window, so their fwidth is exact up to rounding): min_i λ_i / fwidth(λ_i).
+template <class V>
+float triangle_edge_distance(const Fragment<V>& f) {
+    const glm::vec3 w = fwidth(f, [](const Fragment<V>& q) { return q.barycentric_noperspective; });
+    const glm::vec3& b = f.barycentric_noperspective;
+    return std::min(pixel_distance(b.x, w.x), std::min(pixel_distance(b.y, w.y), pixel_distance(b.z, w.z)));
+}
+
+// What the overlays look like (uniforms shared by every mode's fragment shader).
+struct OverlayUniforms {
+    bool wireframe = false;
+    float wireframe_width = 1.0f;               // pixels
+    glm::vec3 wireframe_colour{0.06f, 0.06f, 0.08f};
+    bool borders = false;                       // region modes: lines along region borders
+    float border_width = 1.0f;                  // pixels
+    glm::vec3 border_colour{0.0f};
+    bool antialias = true;                      // region modes: blend colours across borders
+    int isolines = 0;                           // interpolated modes: N lines inside the range
+    float isoline_width = 1.0f;                 // pixels
+    glm::vec3 isoline_colour{0.0f};
+    float isoline_opacity = 0.7f;
+    ValueRange range;                           // isolines at lo + k·(hi − lo)/(N + 1), k = 1..N
+};
+
+// Isolines: s = (v − lo)/(hi − lo)·(N + 1) crosses an integer k in 1..N on line k; the pixel
+// distance to it is |s − k| / fwidth(s). `value_of` gives the data value at a quad fragment.
+template <class V, class ValueOf>
+float isoline_coverage(const Fragment<V>& f, const OverlayUniforms& u, ValueOf&& value_of) {
+    if (u.isolines <= 0 || !(u.range.hi > u.range.lo)) return 0.0f;
+    const float scale = static_cast<float>(u.isolines + 1) / (u.range.hi - u.range.lo);
+    auto level = [&](const Fragment<V>& q) { return (value_of(q) - u.range.lo) * scale; };
+    const float s = level(f);
+    if (!(s >= 0.5f && s < static_cast<float>(u.isolines) + 0.5f)) return 0.0f;  // also NaN
+    const float k = std::floor(s + 0.5f);
+    return line_coverage(pixel_distance(s - k, fwidth(f, level)), u.isoline_width);
+}
+
+// The wireframe, drawn over `colour`.
+template <class V>
+glm::vec3 apply_wireframe(const Fragment<V>& f, const OverlayUniforms& u, const glm::vec3& colour) {
+    if (!u.wireframe) return colour;
+    return mix3(colour, u.wireframe_colour, line_coverage(triangle_edge_distance(f), u.wireframe_width));
+}
+
+}  // namespace baryviz::vis

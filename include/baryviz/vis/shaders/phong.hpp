@@ -1,0 +1,34 @@
+#pragma once
+// Mode `phong` — the Phong lighting model of the thesis's §1.3 evaluated per fragment:
+// emission, ambient, diffuse and specular with shininess k, summed over every light
+// (phong_model.hpp), with the interpolated vertex normal renormalised per fragment.
+#include "baryviz/vis/shaders/surface.hpp"
+
+namespace baryviz::vis {
+
+using PhongVertex = ShaderVertex<SurfaceVaryings>;
+
+struct PhongVertexShader {
+    using Input = SurfaceVertex;
+    using Output = PhongVertex;
+    glm::mat4 view_projection;
+    Output operator()(const SurfaceVertex& in) const {
+        Output o;
+        o.position = clip_position(view_projection, in.position);
+        o.smooth.world_position = in.position;
+        o.smooth.world_normal = in.normal;
+        return o;
+    }
+};
+
+struct PhongFragmentShader {
+    PhongUniforms phong;
+    OverlayUniforms overlay;
+    bool operator()(const Fragment<PhongVertex>& f, glm::vec4& out) const {
+        const glm::vec3 colour = phong_intensity(phong, f.smooth.world_position, f.smooth.world_normal);
+        out = glm::vec4(apply_wireframe(f, overlay, colour), 1.0f);
+        return true;
+    }
+};
+
+}  // namespace baryviz::vis

@@ -1,0 +1,96 @@
+#pragma once
+// The Phong lighting model of the thesis, §1.3, as the GLSL function every lighting shader calls:
+//
+//   I = I_e + ρ_a·I_A + Σ_j (ρ_d·cos φ_j + ρ_s·cos^k α_j)·I_j
+//
+// with, at surface point p with unit normal n, for light j at l_j and the eye at v:
+//   cos φ_j = <n, L>,  L = normalize(l_j − p)                 (zero when the light is behind)
+//   r_j     = 2n<n, L> − L                                    (reflected light, §1.3)
+//   cos α_j = <r_j, V>, V = normalize(v − p)                  (zero when negative)
+// The specular term is dropped where cos φ_j ≤ 0 (a light behind the surface casts no highlight).
+//
+// Two-sided lighting: the normal is turned towards the eye first (GLSL: `if (!gl_FrontFacing)`),
+// so open surfaces and meshes wound the wrong way (the horse) are lit on the side we see.
+//
+// Determinism: only +, −, ×, ÷, comparisons and std::sqrt (correctly rounded by IEEE 754) are
+// used; cos^k is k-fold multiplication by squaring, not pow(). So the colours are bit-identical
+// across compilers and optimisation levels (with the project's -ffp-contract=off).
+#include "baryviz/vis/lighting.hpp"
+
+#include <array>
+#include <cmath>
+
+#include <glm/glm.hpp>
+
+namespace baryviz::vis {
+
+// x^k for an integer k ≥ 0, by squaring (no pow()).
+inline float pow_int(float x, int k) {
+    float result = 1.0f;
+    while (k > 0) {
+        if (k & 1) result *= x;
+        x *= x;
+        k >>= 1;
+    }
+    return result;
+}
+
+// normalize() with std::sqrt; the zero vector stays zero (GLSL would give NaN).
+inline glm::vec3 safe_normalize(const glm::vec3& v) {
+    const float length_squared = v.x * v.x + v.y * v.y + v.z * v.z;
+    if (!(length_squared > 0.0f)) return glm::vec3(0.0f);
+    return v / std::sqrt(length_squared);
+}
+
+inline float dot3(const glm::vec3& a, const glm::vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// The uniforms of the lighting shaders: material, lights in world space, eye.
+struct PhongUniforms {
+    glm::vec3 emission{0.0f}, ambient{0.0f}, ambient_intensity{0.0f}, diffuse{0.0f}, specular{0.0f};
+    int shininess = 1;
+    std::array<WorldLight, kMaxLights> lights{};
+    int light_count = 0;
+    glm::vec3 eye{0.0f};
+    float data_floor = 0.45f;
+    float total_intensity = 1.0f;  // Σ_j of the lights' mean intensity, for data_modulation
+};
+
+PhongUniforms make_phong_uniforms(const Lighting& lighting, const std::vector<WorldLight>& lights, const glm::vec3& eye);
+
+// n turned to face the eye (two-sided lighting), unit length.
+inline glm::vec3 facing_normal(const PhongUniforms& u, const glm::vec3& p, const glm::vec3& normal) {
+    const glm::vec3 n = safe_normalize(normal);
+    return dot3(n, u.eye - p) < 0.0f ? -n : n;
+}
+
+// I at p with normal n (thesis §1.3), RGB, not clamped (the framebuffer clamps).
+inline glm::vec3 phong_intensity(const PhongUniforms& u, const glm::vec3& p, const glm::vec3& normal) {
+    const glm::vec3 n = facing_normal(u, p, normal);
+    const glm::vec3 view = safe_normalize(u.eye - p);
+    glm::vec3 intensity = u.emission + u.ambient * u.ambient_intensity;
+    for (int j = 0; j < u.light_count; ++j) {
+        const glm::vec3 to_light = safe_normalize(u.lights[j].position - p);
+        const float cos_phi = dot3(n, to_light);
+        if (!(cos_phi > 0.0f)) continue;
+        const glm::vec3 reflected = 2.0f * cos_phi * n - to_light;
+        const float cos_alpha = std::max(dot3(reflected, view), 0.0f);
+        intensity += (u.diffuse * cos_phi + u.specular * pow_int(cos_alpha, u.shininess)) * u.lights[j].intensity;
+    }
+    return intensity;
+}
+
+// The factor a data colour is multiplied by in lit data modes (lighting.hpp, data_floor):
+// m = floor + (1 − floor)·Σ_j cos φ_j·|I_j| / Σ_j |I_j|, with |I| the mean of the RGB intensity.
+inline float data_modulation(const PhongUniforms& u, const glm::vec3& p, const glm::vec3& normal) {
+    const glm::vec3 n = facing_normal(u, p, normal);
+    float diffuse = 0.0f;
+    for (int j = 0; j < u.light_count; ++j) {
+        const float cos_phi = dot3(n, safe_normalize(u.lights[j].position - p));
+        const glm::vec3& i = u.lights[j].intensity;
+        if (cos_phi > 0.0f) diffuse += cos_phi * ((i.x + i.y + i.z) / 3.0f);
+    }
+    const float d = u.total_intensity > 0.0f ? std::min(diffuse / u.total_intensity, 1.0f) : 1.0f;
+    return u.data_floor + (1.0f - u.data_floor) * d;
+}
+
+}  // namespace baryviz::vis

@@ -1,0 +1,48 @@
+#pragma once
+// Mode `vertex-flat` — flat shading per vertex (thesis §3.2, listings 2–4): "compute the color
+// per vertex but instead of linearly interpolating it in each triangle (as Gouraud shading does)
+// we color regions around a vertex with that constant color (using ... max diagram 3.1)".
+//
+//   vertex shader   listing 2: the Phong colour at the vertex with its normal (phong_model.hpp)
+//                   as `vertex_color`;
+//   geometry shader listing 3: coords = (1,0,0), (0,1,0), (0,0,1) and the three wedge colours as
+//                   flat outputs (WedgeGeometryShader, surface.hpp);
+//   fragment shader listing 4: the wedge colour of the largest coordinate, ties broken as the
+//                   listing does; then the border blend and overlays (no further lighting: the
+//                   colour is already lit).
+#include "baryviz/vis/shaders/surface.hpp"
+
+namespace baryviz::vis {
+
+struct VertexFlatVertexShader {
+    using Input = SurfaceVertex;
+    using Output = RegionInputVertex;
+    glm::mat4 view_projection;
+    PhongUniforms phong;
+    Output operator()(const SurfaceVertex& in) const {
+        Output o;
+        o.position = clip_position(view_projection, in.position);
+        o.smooth.world_position = in.position;
+        o.smooth.world_normal = in.normal;
+        o.flat.colour = phong_intensity(phong, in.position, in.normal);  // vertex_color = get_result_color_lighting(...)
+        o.flat.value = in.value;
+        return o;
+    }
+};
+
+struct VertexFlatFragmentShader {
+    OverlayUniforms overlay;
+    bool operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
+        const glm::vec3& coords = f.smooth.coords;
+        const int corner = max_diagram_corner(coords);  // listing 4
+        glm::vec3 colour = f.flat.colour[corner];
+        const int other = runner_up_corner(coords, corner);
+        const float border = region_border_distance(f, corner, other);
+        if (overlay.antialias) colour = mix3(f.flat.colour[other], colour, region_weight(border));
+        if (overlay.borders) colour = mix3(colour, overlay.border_colour, line_coverage(border, overlay.border_width));
+        out = glm::vec4(apply_wireframe(f, overlay, colour), 1.0f);
+        return true;
+    }
+};
+
+}  // namespace baryviz::vis

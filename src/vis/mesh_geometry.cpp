@@ -1,0 +1,14 @@
+#include "baryviz/vis/mesh_geometry.hpp"
+
+namespace baryviz::vis {
+
+MeshGeometry build_mesh_geometry(const Mesh& mesh) {
+    validate_mesh(mesh);
+    MeshGeometry g;
+    g.mesh = &mesh;
+    g.topology = build_topology(mesh);
+    g.curvature = compute_curvature(mesh, g.topology);
+    return g;
+}
+
+}  // namespace baryviz::vis

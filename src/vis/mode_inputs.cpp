@@ -1,0 +1,78 @@
+// Preparing a mode's buffers and uniforms from a scene (mode_inputs.hpp).
+#include "baryviz/vis/mode_inputs.hpp"
+
+#include <limits>
+
+namespace baryviz::vis {
+
+namespace {
+
+glm::dvec3 bounding_box_centre(const Mesh& mesh) {
+    const BoundingBox box = bounding_box(mesh);
+    return box.empty ? glm::dvec3(0.0) : 0.5 * (box.min + box.max);
+}
+
+std::vector<glm::vec3> per_face_wedges(const ElementData& d, const Mesh& mesh, const MeshTopology& topology) {
+    std::vector<glm::vec3> out(mesh.triangles.size());
+    for (std::size_t f = 0; f < out.size(); ++f) {
+        for (int i = 0; i < 3; ++i) {
+            float v = 0.0f;
+            switch (d.element) {
+                case Element::vertex: v = d.values[mesh.triangles[f][i]]; break;
+                case Element::edge: v = d.values[topology.face_edges[f][i]]; break;
+                case Element::halfedge:
+                case Element::corner: v = d.values[3 * f + i]; break;
+                case Element::face: v = d.values[f]; break;
+            }
+            out[f][i] = v;
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+ModeInputs prepare_mode_inputs(const Scene& scene, const Camera& camera) {
+    const MeshGeometry& g = *scene.geometry;
+    const Mesh& mesh = *scene.mesh;
+    ModeInputs in;
+    in.view_projection = camera.view_projection;
+
+    in.has_data = scene.data.has_value();
+    if (in.has_data) in.displayed = displayed_data(scene, g);
+    in.colouring = data_colouring(scene, in.displayed);
+
+    const std::size_t nv = mesh.positions.size();
+    in.vertices.resize(nv);
+    const bool vertex_values = in.has_data && in.displayed.element == Element::vertex;
+    for (std::size_t v = 0; v < nv; ++v) {
+        SurfaceVertex& out = in.vertices[v];
+        out.position = glm::vec3(mesh.positions[v]);
+        out.normal = glm::vec3(g.curvature.vertex_normal[v]);
+        out.value = vertex_values ? in.displayed.values[v] : std::numeric_limits<float>::quiet_NaN();
+        out.colour = 0.5f + 0.5f * out.normal;
+    }
+    in.indices.reserve(3 * mesh.triangles.size());
+    for (const Triangle& t : mesh.triangles) in.indices.insert(in.indices.end(), t.begin(), t.end());
+    if (in.has_data && in.displayed.element != Element::vertex) {
+        in.per_face = per_face_wedges(in.displayed, mesh, g.topology);
+    }
+
+    in.phong = make_phong_uniforms(scene.lighting, world_lights(scene.lighting, camera, bounding_box_centre(mesh)),
+                                   camera.eye);
+    in.overlay.wireframe = scene.wireframe;
+    in.overlay.wireframe_width = scene.wireframe_width;
+    in.overlay.borders = scene.borders;
+    in.overlay.antialias = scene.antialias;
+    in.overlay.isolines = scene.isolines;
+    in.overlay.range = in.colouring.range;
+
+    in.data.map = in.colouring.map;
+    in.data.range = in.colouring.range;
+    in.data.lit = scene.lit;
+    in.data.phong = in.phong;
+    in.data.overlay = in.overlay;
+    return in;
+}
+
+}  // namespace baryviz::vis
