@@ -4,6 +4,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 using namespace baryviz;
 
 namespace {
@@ -91,10 +93,31 @@ TEST_CASE("zero-area triangles are rejected at setup") {
     CHECK_FALSE(tri(1, 1, 1, 1, 5, 2).has_value());
 }
 
-TEST_CASE("snapping rounds to the nearest 1/256 pixel, ties away from zero") {
+TEST_CASE("snapping rounds to the nearest 1/256 pixel, ties to even") {
     CHECK(snap_to_subpixel(1.0f, 8) == 256);
-    CHECK(snap_to_subpixel(1.0f + 1.0f / 512.0f, 8) == 257);   // a tie rounds up
-    CHECK(snap_to_subpixel(-1.0f - 1.0f / 512.0f, 8) == -257); // and away from zero below 0
+    CHECK(snap_to_subpixel(1.0f + 1.0f / 512.0f, 8) == 256);   // 256.5 -> 256 (even)
+    CHECK(snap_to_subpixel(1.0f + 3.0f / 512.0f, 8) == 258);   // 257.5 -> 258 (even)
+    CHECK(snap_to_subpixel(-1.0f - 1.0f / 512.0f, 8) == -256); // -256.5 -> -256
+    CHECK(snap_to_subpixel(-1.0f - 3.0f / 512.0f, 8) == -258);
+    CHECK(snap_to_subpixel(1.0f + 1.0f / 1024.0f, 8) == 256);  // 256.25
+    CHECK(snap_to_subpixel(1.0f + 3.0f / 1024.0f, 8) == 257);  // 256.75
     CHECK(snap_to_subpixel(0.0009f, 8) == 0);
     CHECK(snap_to_subpixel(3.0f / 16.0f, 4) == 3);
+    CHECK(snap_to_subpixel(5.0f / 32.0f, 4) == 2);  // 2.5 -> 2
+}
+
+TEST_CASE("the viewport transform is one fused multiply-add per coordinate") {
+    // x · 50 + 50 rounds differently fused (fma) and unfused for this x: the fused one is kept.
+    const Viewport vp{0, 0, 100, 100};
+    const float x = -0x1.ffe204p-1f;
+    volatile float product = x * 50.0f;
+    const float unfused = product + 50.0f;
+    REQUIRE(unfused != std::fma(x, 50.0f, 50.0f));
+    const WindowVertex w = window_from_clip({x, x, x, 1.0f}, vp);
+    CHECK(w.x == std::fma(x, 50.0f, 50.0f));
+    CHECK(w.z == std::fma(x, 0.5f, 0.5f));
+    CHECK(w.inv_w == 1.0f);
+    // With w != 1 the NDC value is x · (1/w), rounded, before the fma.
+    const WindowVertex p = window_from_clip({1.0f, 2.0f, 0.0f, 3.0f}, vp);
+    CHECK(p.x == std::fma(1.0f * (1.0f / 3.0f), 50.0f, 50.0f));
 }

@@ -2,9 +2,13 @@
 // Viewport transform and vertex snapping: from clip space to the integer sub-pixel grid.
 //
 // Window coordinates are computed in single precision exactly as written in
-// `window_from_clip` (no FMA: the project builds with -ffp-contract=off), then snapped ONCE
-// to the sub-pixel grid by `snap_to_subpixel`. Everything downstream -- culling, coverage,
-// barycentrics -- uses only the snapped integers, so it is exact.
+// `window_from_clip`, then snapped ONCE to the sub-pixel grid by `snap_to_subpixel`.
+// Everything downstream -- culling, coverage, barycentrics -- uses only the snapped integers,
+// so it is exact. Both steps are Mesa llvmpipe's (Mesa 22.3, verified by fuzzing against it):
+//   rhw = 1/w;  x_w = fma(x·rhw, width/2, x0 + width/2)      (draw_llvm.c generate_viewport)
+//   X = round_half_even((x_w − ½) · 2^8)                      (lp_setup_tri.c, cvtps2dq)
+// Implicit contraction stays off (-ffp-contract=off); the one fma is explicit and exactly
+// rounded everywhere.
 //
 // Range: snapped coordinates must stay within ±kSnappedLimit sub-pixel units so that the
 // 64-bit edge functions of setup.hpp cannot overflow (|A·x + B·y + C| < 2^62). Vertices
@@ -34,10 +38,13 @@ struct WindowVertex {
 };
 
 // OpenGL's viewport transform (GL 4.6 §13.8.1), in float, in this exact operation order.
+// z_w = fma(z·rhw, ½, ½) for glDepthRange(0, 1).
 WindowVertex window_from_clip(const glm::vec4& clip, const Viewport& viewport);
 
-// The snapping rule: round(v · 2^bits) with ties away from zero, the product computed in
-// double (exact for every float v and bits <= 12). Returns the sub-pixel integer.
+// The snapping rule: v · 2^bits rounded to the nearest integer, ties to EVEN (as llvmpipe's
+// cvtps2dq under the default rounding mode), computed exactly in double for every float v
+// and bits <= 12. Returns the sub-pixel integer. Setup then subtracts half a pixel, 2^(bits−1),
+// which is even, so this equals llvmpipe's rounding of (v − ½) · 2^bits.
 std::int64_t snap_to_subpixel(float v, int subpixel_bits);
 
 }  // namespace baryviz
