@@ -267,3 +267,77 @@ TEST_CASE("unorm8 conversion clamps, rounds to nearest and maps NaN to 0; the fl
     const auto raw = f.read_float();
     CHECK(raw[1 * 2 + 1] == glm::vec4(-3.5f, 0.25f, 1e6f, 2.0f));  // bottom row is the last row read back
 }
+
+namespace {
+
+struct FacingCapture {
+    static constexpr bool uses_derivatives = false;
+    int* front;
+    int* back;
+    bool operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
+        (f.front_facing ? *front : *back) += 1;
+        color = glm::vec4(1.0f);
+        return true;
+    }
+};
+
+// Counts invocations and discards every fragment whose x is odd.
+struct DiscardingShader {
+    static constexpr bool uses_derivatives = false;
+    int* invocations;
+    bool operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
+        *invocations += 1;
+        color = glm::vec4(0, 0, 1, 1);
+        return (static_cast<int>(f.frag_coord.x) % 2) == 0;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("face culling: counter-clockwise is front; back and front culling drop the right triangles") {
+    const int size = 16;
+    const std::vector<glm::vec3> v = {{1, 1, 0.5f}, {15, 1, 0.5f}, {1, 15, 0.5f}};  // counter-clockwise
+    const std::vector<std::uint32_t> ccw = {0, 1, 2}, cw = {0, 2, 1};
+    for (CullMode cull : {CullMode::none, CullMode::back, CullMode::front}) {
+        for (bool counter_clockwise : {true, false}) {
+            int front = 0, back = 0;
+            Framebuffer fb(size, size);
+            RenderState state;
+            state.viewport = {0, 0, size, size};
+            state.cull = cull;
+            state.threads = 1;  // the counters are shared by all pixels
+            draw(fb, state, test::WindowSpaceVertexShader{float(size), float(size)}, FacingCapture{&front, &back},
+                 std::span<const glm::vec3>(v), std::span<const std::uint32_t>(counter_clockwise ? ccw : cw));
+            const bool culled = (cull == CullMode::back && counter_clockwise) || (cull == CullMode::front && !counter_clockwise);
+            CAPTURE(static_cast<int>(cull));
+            CAPTURE(counter_clockwise);
+            CHECK((front + back == 0) == culled);
+            if (!culled) CHECK((counter_clockwise ? front : back) > 50);
+            CHECK((counter_clockwise ? back : front) == 0);
+        }
+    }
+}
+
+TEST_CASE("early depth test: occluded fragments are not shaded, and discarded ones write neither colour nor depth") {
+    const int size = 16;
+    const std::vector<glm::vec3> v = {{0, 0, 0.25f}, {16, 0, 0.25f}, {0, 16, 0.25f},   // near
+                                      {0, 0, 0.75f}, {16, 0, 0.75f}, {0, 16, 0.75f}};  // far
+    Framebuffer fb(size, size);
+    fb.clear(glm::vec4(0.0f), 1.0f);
+    RenderState state;
+    state.viewport = {0, 0, size, size};
+    state.threads = 1;
+    const test::WindowSpaceVertexShader vs{float(size), float(size)};
+    int near_invocations = 0, far_invocations = 0;
+    draw(fb, state, vs, DiscardingShader{&near_invocations}, std::span<const glm::vec3>(v),
+         std::span<const std::uint32_t>(std::vector<std::uint32_t>{0, 1, 2}));
+    draw(fb, state, vs, DiscardingShader{&far_invocations}, std::span<const glm::vec3>(v),
+         std::span<const std::uint32_t>(std::vector<std::uint32_t>{3, 4, 5}));
+    CHECK(near_invocations > 100);
+    // Only the pixels where the near triangle discarded (odd x) reach the far one's shader.
+    CHECK(far_invocations > near_invocations / 3);
+    CHECK(far_invocations < near_invocations * 2 / 3);
+    CHECK(fb.depth(2, 2) == 0.25f);  // kept: even x
+    CHECK(fb.depth(3, 2) == 1.0f);   // discarded by both triangles: cleared value stays
+    CHECK(fb.color(3, 2) == glm::vec4(0.0f));
+}

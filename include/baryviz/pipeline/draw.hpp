@@ -14,6 +14,10 @@
 //                          the edge functions (raster.hpp), and fragments are shaded in 2×2
 //                          quads with helper lanes (shader.hpp).
 //
+// Depth: fragment shaders here cannot write depth, so the depth test always runs EARLY, before
+// the fragment shader (an occluded fragment is never shaded); depth and colour are written
+// after the shader, only for fragments it keeps -- the same result as GL's late test.
+//
 // Bit-reproducibility: every pixel's value depends only on the triangles that cover it, in
 // submission order, and on per-sample arithmetic that is the same whichever thread or tile
 // runs it. The thread count and the tile size change nothing but the speed.
