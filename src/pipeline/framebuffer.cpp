@@ -2,16 +2,13 @@
 
 #include "baryviz/util/error.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
 #include <string>
 
 namespace baryviz {
-
-std::uint8_t unorm8_from_float(float c) {
-    if (!(c > 0.0f)) return 0;  // also NaN
-    if (c >= 1.0f) return 255;
-    return static_cast<std::uint8_t>(std::floor(c * 255.0f + 0.5f));
-}
 
 Framebuffer::Framebuffer(int width, int height, ColorFormat format)
     : width_(width), height_(height), format_(format) {
@@ -30,28 +27,20 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat format)
 }
 
 void Framebuffer::clear(const glm::vec4& color, float depth) {
-    if (format_ == ColorFormat::rgba8) {
-        const std::uint8_t c[4] = {unorm8_from_float(color.r), unorm8_from_float(color.g), unorm8_from_float(color.b),
-                                   unorm8_from_float(color.a)};
-        for (std::size_t i = 0; i < color8_.size(); i += 4) {
-            for (int k = 0; k < 4; ++k) color8_[i + k] = c[k];
+    const std::uint8_t c[4] = {unorm8_from_float(color.r), unorm8_from_float(color.g), unorm8_from_float(color.b),
+                               unorm8_from_float(color.a)};
+    const int rows = height_;
+    // Rows in parallel: each row is written by one thread, so the result cannot depend on them.
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < rows; ++y) {
+        const std::size_t begin = index(0, y), end = begin + static_cast<std::size_t>(width_);
+        if (format_ == ColorFormat::rgba8) {
+            std::uint8_t* p = color8_.data() + begin * 4;
+            for (std::size_t i = begin; i < end; ++i, p += 4) std::memcpy(p, c, 4);
+        } else {
+            std::fill(color32f_.begin() + begin, color32f_.begin() + end, color);
         }
-    } else {
-        std::fill(color32f_.begin(), color32f_.end(), color);
-    }
-    std::fill(depth_.begin(), depth_.end(), depth);
-}
-
-void Framebuffer::write_color(int x, int y, const glm::vec4& color) {
-    const std::size_t i = index(x, y);
-    if (format_ == ColorFormat::rgba8) {
-        std::uint8_t* p = &color8_[i * 4];
-        p[0] = unorm8_from_float(color.r);
-        p[1] = unorm8_from_float(color.g);
-        p[2] = unorm8_from_float(color.b);
-        p[3] = unorm8_from_float(color.a);
-    } else {
-        color32f_[i] = color;
+        std::fill(depth_.begin() + begin, depth_.begin() + end, depth);
     }
 }
 
@@ -64,14 +53,22 @@ glm::vec4 Framebuffer::color(int x, int y) const {
 
 ImageRGBA8 Framebuffer::read_rgba8() const {
     ImageRGBA8 image(width_, height_);
-    for (int y = 0; y < height_; ++y) {
-        const int row = height_ - 1 - y;
-        for (int x = 0; x < width_; ++x) {
-            std::uint8_t* out = image.at(x, row);
-            if (format_ == ColorFormat::rgba8) {
-                const std::uint8_t* p = &color8_[index(x, y) * 4];
-                for (int k = 0; k < 4; ++k) out[k] = p[k];
-            } else {
+    read_rgba8(image);
+    return image;
+}
+
+void Framebuffer::read_rgba8(ImageRGBA8& image) const {
+    if (image.width != width_ || image.height != height_) {
+        throw std::invalid_argument("Framebuffer::read_rgba8: image size differs from the framebuffer's");
+    }
+    const int rows = height_;
+#pragma omp parallel for schedule(static)
+    for (int y = 0; y < rows; ++y) {
+        std::uint8_t* out = image.at(0, height_ - 1 - y);  // flip: PNG row 0 is the top
+        if (format_ == ColorFormat::rgba8) {
+            std::memcpy(out, &color8_[index(0, y) * 4], static_cast<std::size_t>(width_) * 4);
+        } else {
+            for (int x = 0; x < width_; ++x, out += 4) {
                 const glm::vec4& c = color32f_[index(x, y)];
                 out[0] = unorm8_from_float(c.r);
                 out[1] = unorm8_from_float(c.g);
@@ -80,7 +77,6 @@ ImageRGBA8 Framebuffer::read_rgba8() const {
             }
         }
     }
-    return image;
 }
 
 std::vector<glm::vec4> Framebuffer::read_float() const {

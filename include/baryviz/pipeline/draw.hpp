@@ -68,7 +68,7 @@ std::array<float, attribute_count_v<V>> pack_attributes(const V& v) {
 template <class V>
 struct SetupTriangle {
     TriangleEdges edges;  // edges.bounds already clipped to the scissor rectangle
-    double twice_area;
+    double inv_twice_area;  // 1 / (E_0 + E_1 + E_2)
     std::array<double, 3> inv_w;
     std::array<float, 3> z;
     std::array<std::array<float, attribute_count_v<V>>, 3> attributes;
@@ -127,7 +127,7 @@ void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<glm::vec4, 3
     t.edges = *edges;
     t.edges.bounds = intersect(t.edges.bounds, ctx.grid.scissor);
     if (t.edges.bounds.empty()) return;
-    t.twice_area = static_cast<double>(t.edges.twice_area);
+    t.inv_twice_area = 1.0 / static_cast<double>(t.edges.twice_area);
     t.attributes = attributes;
     t.flat = flat;
     t.primitive_id = primitive_id;
@@ -191,7 +191,7 @@ void shade_quad(const SetupTriangle<V>& t, int x, int y, unsigned mask, Framebuf
         const bool covered = (mask >> lane) & 1u;
         if (!derivatives && !covered) continue;
         const int px = x + (lane & 1), py = y + (lane >> 1);
-        const SampleBarycentrics b = barycentrics_from_edges(edge_values_at_pixel(t.edges, px, py), t.twice_area, t.inv_w);
+        const SampleBarycentrics b = barycentrics_from_edges(edge_values_at_pixel(t.edges, px, py), t.inv_twice_area, t.inv_w);
         Fragment<V>& f = quad[lane];
         if constexpr (ns > 0) {
             std::array<float, ns> values;
@@ -234,12 +234,39 @@ void shade_quad(const SetupTriangle<V>& t, int x, int y, unsigned mask, Framebuf
     }
 }
 
-// Rasterizes one triangle inside one tile: rows bottom to top, quads left to right.
+// Coverage of the quad whose lane 0 is pixel (x, y), restricted to `r`: bit i = lane i.
+inline unsigned quad_coverage(const TriangleEdges& t, int x, int y, const PixelRect& r) {
+    const std::int64_t px = std::int64_t{x} << t.subpixel_bits, py = std::int64_t{y} << t.subpixel_bits;
+    const std::int64_t one = std::int64_t{1} << t.subpixel_bits;
+    unsigned mask = 0xFu;
+    for (const EdgeFunction& e : t.edge) {
+        const std::int64_t e0 = e.at(px, py) + e.bias, dx = e.a * one, dy = e.b * one;
+        mask &= (e0 >= 0 ? 1u : 0u) | (e0 + dx >= 0 ? 2u : 0u) | (e0 + dy >= 0 ? 4u : 0u) | (e0 + dx + dy >= 0 ? 8u : 0u);
+    }
+    if (x < r.x0) mask &= ~5u;
+    if (x + 1 >= r.x1) mask &= ~10u;
+    if (y < r.y0) mask &= ~3u;
+    if (y + 1 >= r.y1) mask &= ~12u;
+    return mask;
+}
+
+// Rasterizes one triangle inside one tile: rows bottom to top, quads left to right. Small
+// triangles test each quad of their bounding box directly; larger ones solve each row's span
+// (raster.hpp). Both are the same exact integer test, so they cover the same pixels.
 template <class V, class FS>
 void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, Framebuffer& fb, const RenderState& state,
                        const FS& fs, std::array<Fragment<V>, 4>& quad) {
     const PixelRect r = intersect(t.edges.bounds, tile);
     if (r.empty()) return;
+    if ((r.x1 - r.x0) <= 8 && (r.y1 - r.y0) <= 8) {
+        for (int y = r.y0 & ~1; y < r.y1; y += 2) {
+            for (int x = r.x0 & ~1; x < r.x1; x += 2) {
+                const unsigned mask = quad_coverage(t.edges, x, y, r);
+                if (mask != 0) shade_quad(t, x, y, mask, fb, state, fs, quad);
+            }
+        }
+        return;
+    }
     for (int y = r.y0 & ~1; y < r.y1; y += 2) {
         const Span lower = y >= r.y0 ? row_span(t.edges, y, r.x0, r.x1) : Span{0, 0};
         const Span upper = y + 1 < r.y1 ? row_span(t.edges, y + 1, r.x0, r.x1) : Span{0, 0};
@@ -325,10 +352,14 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
         for (long long p = c * chunk_size; p < end; ++p) {
             const std::array<VOut, 3> tri = {shaded[indices[3 * p]], shaded[indices[3 * p + 1]],
                                              shaded[indices[3 * p + 2]]};
-            emitter.reset();
-            geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
-            for (const auto& out : emitter.triangles()) {
-                detail::clip_and_setup(ctx, out, static_cast<std::uint32_t>(p), chunk);
+            if constexpr (std::is_same_v<GS, PassThroughGeometry<VOut>>) {
+                detail::clip_and_setup(ctx, tri, static_cast<std::uint32_t>(p), chunk);
+            } else {
+                emitter.reset();
+                geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
+                for (const auto& out : emitter.triangles()) {
+                    detail::clip_and_setup(ctx, out, static_cast<std::uint32_t>(p), chunk);
+                }
             }
         }
     }

@@ -21,6 +21,14 @@ enum class ColorFormat : std::uint8_t { rgba8, rgba32f };
 inline constexpr int kMaxFramebufferSide = 16384;
 inline constexpr long long kMaxFramebufferPixels = 16384LL * 16384LL;
 
+// OpenGL's float -> unorm8 conversion for one channel: clamp, ×255, round half up (the
+// truncation of c·255 + 0.5 for positive values is its floor).
+inline std::uint8_t unorm8_from_float(float c) {
+    if (!(c > 0.0f)) return 0;  // also NaN
+    if (c >= 1.0f) return 255;
+    return static_cast<std::uint8_t>(static_cast<int>(c * 255.0f + 0.5f));
+}
+
 class Framebuffer {
 public:
     // Throws InputError for a side outside [1, kMaxFramebufferSide].
@@ -35,10 +43,22 @@ public:
     float depth(int x, int y) const { return depth_[index(x, y)]; }
     void set_depth(int x, int y, float d) { depth_[index(x, y)] = d; }
 
-    void write_color(int x, int y, const glm::vec4& color);
+    void write_color(int x, int y, const glm::vec4& color) {
+        const std::size_t i = index(x, y);
+        if (format_ == ColorFormat::rgba8) {
+            std::uint8_t* p = &color8_[i * 4];
+            p[0] = unorm8_from_float(color.r);
+            p[1] = unorm8_from_float(color.g);
+            p[2] = unorm8_from_float(color.b);
+            p[3] = unorm8_from_float(color.a);
+        } else {
+            color32f_[i] = color;
+        }
+    }
     glm::vec4 color(int x, int y) const;  // the stored value (RGBA8 as value / 255)
 
     ImageRGBA8 read_rgba8() const;            // PNG layout: row 0 at the top
+    void read_rgba8(ImageRGBA8& into) const;  // the same into an image of this size (no allocation)
     std::vector<glm::vec4> read_float() const;  // PNG layout; raw values of an RGBA32F target
 
 private:
@@ -51,7 +71,5 @@ private:
     std::vector<float> depth_;
 };
 
-// OpenGL's float -> unorm8 conversion for one channel.
-std::uint8_t unorm8_from_float(float c);
 
 }  // namespace baryviz

@@ -4,6 +4,9 @@
 // From the three exact edge values E_i at a pixel centre (setup.hpp):
 //   window-space       λ_i = E_i / (E_0 + E_1 + E_2)                 (GLSL `noperspective`)
 //   perspective-correct μ_i = (λ_i / w_i) / Σ_j (λ_j / w_j)          (GLSL `smooth`)
+// evaluated in double as E_i · (1 / 2A), with 1 / 2A computed once per triangle, and
+// q_i · (1 / Σ q_j): within an ulp or two of the exact quotients, and the same on every
+// platform (every step is one IEEE-754 operation in a fixed order).
 // (Heckbert & Moreton, "Interpolation for polygon texture mapping and shading", 1991.)
 // When Σ λ_j / w_j is not positive -- only possible for helper lanes extrapolated outside a
 // triangle that almost touches w = 0 -- μ falls back to λ, so no NaN can appear.
@@ -23,15 +26,16 @@ struct SampleBarycentrics {
     double inv_w;                       // Σ λ_i / w_i: 1/w at the sample (gl_FragCoord.w)
 };
 
-inline SampleBarycentrics barycentrics_from_edges(const std::array<std::int64_t, 3>& e, double twice_area,
+inline SampleBarycentrics barycentrics_from_edges(const std::array<std::int64_t, 3>& e, double inv_twice_area,
                                                   const std::array<double, 3>& inv_w) {
     SampleBarycentrics b;
-    for (int i = 0; i < 3; ++i) b.screen[i] = static_cast<double>(e[i]) / twice_area;
+    for (int i = 0; i < 3; ++i) b.screen[i] = static_cast<double>(e[i]) * inv_twice_area;
     const std::array<double, 3> q = {b.screen[0] * inv_w[0], b.screen[1] * inv_w[1], b.screen[2] * inv_w[2]};
     const double d = q[0] + q[1] + q[2];
     b.inv_w = d;
     if (d > 0.0) {
-        for (int i = 0; i < 3; ++i) b.perspective[i] = q[i] / d;
+        const double inv_d = 1.0 / d;
+        for (int i = 0; i < 3; ++i) b.perspective[i] = q[i] * inv_d;
     } else {
         b.perspective = b.screen;
     }

@@ -59,6 +59,10 @@ std::optional<TriangleEdges> setup_triangle(const std::array<SnappedVertex, 3>& 
 bool covers_pixel(const TriangleEdges& t, int x, int y);
 
 // The three unbiased edge values at the centre of pixel (x, y).
-std::array<std::int64_t, 3> edge_values_at_pixel(const TriangleEdges& t, int x, int y);
+inline std::array<std::int64_t, 3> edge_values_at_pixel(const TriangleEdges& t, int x, int y) {
+    const std::int64_t px = std::int64_t{x} << t.subpixel_bits;
+    const std::int64_t py = std::int64_t{y} << t.subpixel_bits;
+    return {t.edge[0].at(px, py), t.edge[1].at(px, py), t.edge[2].at(px, py)};
+}
 
 }  // namespace baryviz
