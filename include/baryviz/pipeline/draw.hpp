@@ -105,78 +105,109 @@ struct PrimitiveContext {
     const TileGrid& grid;
 };
 
-// Viewport transform, snapping, setup, culling and binning of one clip-space triangle.
+// A vertex classified against the clip planes and, when inside all of them, projected and
+// snapped. Done once per vertex of the buffer when there is no geometry stage (a vertex is
+// shared by about six triangles), else once per vertex of each assembled triangle.
+struct ProjectedVertex {
+    unsigned outcode;  // bit i: outside clip plane i; kNeedsClipping: see below
+    WindowVertex window;
+    SnappedVertex snapped;
+};
+// Set for a vertex inside every plane but with w <= 0 (only the clip-space origin): it takes
+// the clipping path, whose setup rejects it.
+inline constexpr unsigned kNeedsClipping = 1u << 6;
+// Set for NaN or infinite positions: the triangle draws nothing.
+inline constexpr unsigned kNonFinite = 1u << 7;
+
+inline ProjectedVertex project_vertex(const glm::vec4& clip, const ClipPlanes& planes, const RenderState& state) {
+    ProjectedVertex p{};
+    if (!std::isfinite(clip.x) || !std::isfinite(clip.y) || !std::isfinite(clip.z) || !std::isfinite(clip.w)) {
+        p.outcode = kNonFinite;
+        return p;
+    }
+    p.outcode = outcode(planes, glm::dvec4(clip));
+    if (p.outcode != 0) return p;
+    if (!(clip.w > 0.0f)) {
+        p.outcode = kNeedsClipping;
+        return p;
+    }
+    p.window = window_from_clip(clip, state.viewport);
+    p.snapped = {snap_to_subpixel(p.window.x, state.subpixel_bits), snap_to_subpixel(p.window.y, state.subpixel_bits)};
+    return p;
+}
+
+// Setup, culling and binning of one triangle whose vertices are projected and snapped.
 template <class V>
-void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<glm::vec4, 3>& clip,
+void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const ProjectedVertex*, 3>& v,
                    const std::array<std::array<float, attribute_count_v<V>>, 3>& attributes,
                    const typename V::Flat& flat, std::uint32_t primitive_id, PrimitiveChunk<V>& out) {
-    const int bits = ctx.state.subpixel_bits;
-    std::array<SnappedVertex, 3> snapped;
-    SetupTriangle<V> t;
-    for (int i = 0; i < 3; ++i) {
-        if (!(clip[i].w > 0.0f)) return;  // only a degenerate remnant of clipping at w = 0
-        const WindowVertex w = window_from_clip(clip[i], ctx.state.viewport);
-        snapped[i] = {snap_to_subpixel(w.x, bits), snap_to_subpixel(w.y, bits)};
-        t.inv_w[i] = w.inv_w;
-        t.z[i] = w.z;
-    }
-    const auto edges = setup_triangle(snapped, bits);
+    const auto edges = setup_triangle({v[0]->snapped, v[1]->snapped, v[2]->snapped}, ctx.state.subpixel_bits);
     if (!edges) return;  // zero area after snapping
     if (ctx.state.cull == CullMode::back && edges->counter_clockwise) return;
     if (ctx.state.cull == CullMode::front && !edges->counter_clockwise) return;
+    PixelRect bounds = intersect(edges->bounds, ctx.grid.scissor);
+    if (bounds.empty()) return;
+
+    const std::uint32_t index = static_cast<std::uint32_t>(out.triangles.size());
+    SetupTriangle<V>& t = out.triangles.emplace_back();
     t.edges = *edges;
-    t.edges.bounds = intersect(t.edges.bounds, ctx.grid.scissor);
-    if (t.edges.bounds.empty()) return;
+    t.edges.bounds = bounds;
     t.inv_twice_area = 1.0 / static_cast<double>(t.edges.twice_area);
+    for (int i = 0; i < 3; ++i) {
+        t.inv_w[i] = v[i]->window.inv_w;
+        t.z[i] = v[i]->window.z;
+    }
     t.attributes = attributes;
     t.flat = flat;
     t.primitive_id = primitive_id;
 
-    const std::uint32_t index = static_cast<std::uint32_t>(out.triangles.size());
-    out.triangles.push_back(t);
-    const PixelRect& b = t.edges.bounds;
     const int ts = ctx.grid.tile_size;
-    for (int ty = b.y0 / ts; ty <= (b.y1 - 1) / ts; ++ty) {
-        for (int tx = b.x0 / ts; tx <= (b.x1 - 1) / ts; ++tx) out.bins[ty * ctx.grid.columns + tx].push_back(index);
+    for (int ty = bounds.y0 / ts; ty <= (bounds.y1 - 1) / ts; ++ty) {
+        for (int tx = bounds.x0 / ts; tx <= (bounds.x1 - 1) / ts; ++tx) out.bins[ty * ctx.grid.columns + tx].push_back(index);
     }
 }
 
 // Clips one assembled (post-geometry-stage) triangle and hands the pieces to setup.
+// `projected` holds its vertices' classification when the vertex stage computed it already.
 template <class V>
 void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<V, 3>& tri, std::uint32_t primitive_id,
-                    PrimitiveChunk<V>& out) {
+                    PrimitiveChunk<V>& out, std::array<const ProjectedVertex*, 3> projected = {}) {
     constexpr std::size_t N = attribute_count_v<V>;
-    std::array<glm::vec4, 3> clip;
+    std::array<ProjectedVertex, 3> local;
     std::array<std::array<float, N>, 3> attributes;
-    std::array<unsigned, 3> codes;
     for (int i = 0; i < 3; ++i) {
-        clip[i] = tri[i].position;
-        if (!std::isfinite(clip[i].x) || !std::isfinite(clip[i].y) || !std::isfinite(clip[i].z) ||
-            !std::isfinite(clip[i].w)) {
-            return;  // a NaN or infinite position draws nothing
+        if (projected[i] == nullptr) {
+            local[i] = project_vertex(tri[i].position, ctx.planes, ctx.state);
+            projected[i] = &local[i];
         }
+        if (projected[i]->outcode & kNonFinite) return;  // a NaN or infinite position draws nothing
         attributes[i] = pack_attributes(tri[i]);
-        codes[i] = outcode(ctx.planes, glm::dvec4(clip[i]));
     }
     const typename V::Flat& flat = tri[2].flat;  // provoking vertex: the last one
-    if (codes[0] & codes[1] & codes[2]) return;   // entirely outside one plane
-    if ((codes[0] | codes[1] | codes[2]) == 0) {
-        setup_and_bin(ctx, clip, attributes, flat, primitive_id, out);
+    const unsigned all = projected[0]->outcode | projected[1]->outcode | projected[2]->outcode;
+    if (projected[0]->outcode & projected[1]->outcode & projected[2]->outcode & 0x3Fu) return;  // outside one plane
+    if (all == 0) {
+        setup_and_bin(ctx, projected, attributes, flat, primitive_id, out);
         return;
     }
     ClipPolygon<N> polygon;
     polygon.count = 3;
-    for (int i = 0; i < 3; ++i) polygon.vertex[i] = {glm::dvec4(clip[i]), attributes[i]};
-    clip_polygon(polygon, ctx.planes, codes[0] | codes[1] | codes[2]);
+    for (int i = 0; i < 3; ++i) polygon.vertex[i] = {glm::dvec4(tri[i].position), attributes[i]};
+    clip_polygon(polygon, ctx.planes, all & 0x3Fu);
     for (int i = 1; i + 1 < polygon.count; ++i) {  // fan around vertex 0 keeps the winding
         const std::array<int, 3> k = {0, i, i + 1};
-        std::array<glm::vec4, 3> piece_clip;
+        std::array<ProjectedVertex, 3> piece;
         std::array<std::array<float, N>, 3> piece_attributes;
+        bool usable = true;
         for (int j = 0; j < 3; ++j) {
-            piece_clip[j] = glm::vec4(polygon.vertex[k[j]].position);
+            const glm::vec4 clip(polygon.vertex[k[j]].position);
+            if (!(clip.w > 0.0f)) usable = false;  // only a degenerate remnant of clipping at w = 0
+            piece[j].window = window_from_clip(clip, ctx.state.viewport);
+            piece[j].snapped = {snap_to_subpixel(piece[j].window.x, ctx.state.subpixel_bits),
+                                snap_to_subpixel(piece[j].window.y, ctx.state.subpixel_bits)};
             piece_attributes[j] = polygon.vertex[k[j]].attributes;
         }
-        setup_and_bin(ctx, piece_clip, piece_attributes, flat, primitive_id, out);
+        if (usable) setup_and_bin(ctx, {&piece[0], &piece[1], &piece[2]}, piece_attributes, flat, primitive_id, out);
     }
 }
 
@@ -321,13 +352,6 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
     }
     const int threads = detail::resolve_thread_count(state.threads);
 
-    // 1. Vertex stage.
-    std::vector<VOut> shaded(vertices.size());
-    const long long vertex_count = static_cast<long long>(vertices.size());
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (long long i = 0; i < vertex_count; ++i) shaded[i] = vertex_shader(vertices[i]);
-
-    // 2. Primitive stage, in chunks of consecutive triangles.
     detail::TileGrid grid;
     grid.tile_size = state.tile_size;
     grid.columns = (fb.width() + state.tile_size - 1) / state.tile_size;
@@ -339,6 +363,19 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
     const ClipPlanes planes = make_clip_planes(state.viewport, state.subpixel_bits);
     const detail::PrimitiveContext<GOut> ctx{state, planes, grid};
 
+    // 1. Vertex stage; without a geometry stage, vertices are also classified and snapped here.
+    constexpr bool pass_through = std::is_same_v<GS, PassThroughGeometry<VOut>>;
+    std::vector<VOut> shaded(vertices.size());
+    std::vector<detail::ProjectedVertex> projected(pass_through ? vertices.size() : 0);
+    const long long vertex_count = static_cast<long long>(vertices.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long long i = 0; i < vertex_count; ++i) {
+        shaded[i] = vertex_shader(vertices[i]);
+        if constexpr (pass_through) projected[i] = detail::project_vertex(shaded[i].position, planes, state);
+    }
+
+    // 2. Primitive stage, in chunks of consecutive triangles.
+
     const long long triangle_count = static_cast<long long>(indices.size() / 3);
     const long long chunk_size = 4096;
     const long long chunk_count = (triangle_count + chunk_size - 1) / chunk_size;
@@ -349,11 +386,14 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
         chunk.bins.resize(grid.count());
         Emitter<GOut> emitter;
         const long long end = std::min(triangle_count, (c + 1) * chunk_size);
+        chunk.triangles.reserve(static_cast<std::size_t>(end - c * chunk_size));
         for (long long p = c * chunk_size; p < end; ++p) {
             const std::array<VOut, 3> tri = {shaded[indices[3 * p]], shaded[indices[3 * p + 1]],
                                              shaded[indices[3 * p + 2]]};
-            if constexpr (std::is_same_v<GS, PassThroughGeometry<VOut>>) {
-                detail::clip_and_setup(ctx, tri, static_cast<std::uint32_t>(p), chunk);
+            if constexpr (pass_through) {
+                detail::clip_and_setup(ctx, tri, static_cast<std::uint32_t>(p), chunk,
+                                       {&projected[indices[3 * p]], &projected[indices[3 * p + 1]],
+                                        &projected[indices[3 * p + 2]]});
             } else {
                 emitter.reset();
                 geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
