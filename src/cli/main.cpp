@@ -25,6 +25,8 @@ const Command kCommands[] = {
     {"info", "print a mesh's counts, topology (boundaries, genus, non-manifold parts) and bounding box", baryviz::cli::run_info},
     {"shapes", "list the built-in shapes (--shape NAME[:params]) and their parameters", baryviz::cli::run_shapes},
     {"curvature", "Gaussian, mean and principal curvature per vertex or edge, as CSV, with a summary", baryviz::cli::run_curvature},
+    {"gallery", "render every visualization mode on the built-in shapes into an HTML contact sheet", baryviz::cli::run_gallery},
+    {"reference", "regenerate or check the golden images of reference_images/ (pixel-exact)", baryviz::cli::run_reference},
 };
 
 void print_usage(std::ostream& out) {

@@ -6,8 +6,10 @@
 
 #include "baryviz/image/png.hpp"
 #include "baryviz/pipeline/fixed_point.hpp"
+#include "baryviz/mesh/topology.hpp"
 #include "baryviz/util/error.hpp"
 #include "baryviz/vis/scene.hpp"
+#include "baryviz/vis/view_pose.hpp"
 
 #include <iostream>
 #include <sstream>
@@ -36,6 +38,14 @@ glm::vec4 parse_color(const std::string& flag, const std::string& text) {
 
 }  // namespace
 
+bool orient_outward(Mesh& mesh) {
+    validate_mesh(mesh);
+    const MeshTopology topology = build_topology(mesh);
+    if (!topology.is_closed() || topology.inconsistent_edge_count != 0 || !(signed_volume(mesh) < 0.0)) return false;
+    flip_orientation(mesh);
+    return true;
+}
+
 int run_render(int argc, char** argv) {
     ArgParser p("render", "MESH|--shape S [options] -o OUT.png",
                 "Rasterizes a mesh with the bit-reproducible CPU reference pipeline and writes a PNG.");
@@ -47,6 +57,12 @@ int run_render(int argc, char** argv) {
              "auto: fit the bounding sphere in a 45° perspective view down −Z; window: vertex x, y are window "
              "pixels (origin bottom-left), z is depth in [0,1]",
              "auto");
+    p.option("--view", "front|tilted",
+             "front: the mesh as it is; tilted: turned about x by atan(3/4) and about y by atan(5/12) first, so "
+             "shapes around the z axis or over the xy plane are seen at an angle",
+             "front");
+    p.flag("--outward", "reverse every face of a closed mesh whose signed volume is negative (faces wound clockwise "
+                        "seen from outside, as the horse's), so normals point outwards");
     p.option("--threads", "N", "worker threads, 0 = all cores (the image does not depend on it)", "0");
     p.option("--tile-size", "N", "screen tile size in pixels, even, 2..1024 (the image does not depend on it)", "64");
     p.option("--subpixel-bits", "N", "sub-pixel precision of vertex snapping, 1..12 (match your GPU's GL_SUBPIXEL_BITS)", "8");
@@ -88,7 +104,8 @@ int run_render(int argc, char** argv) {
     scene.background = parse_color("--background", p.get("--background"));
     const vis::RenderMode& mode = vis::render_mode_by_name(p.get("--mode"));
 
-    const Mesh mesh = mesh_from_arguments(p);
+    Mesh mesh = vis::posed_mesh(mesh_from_arguments(p), vis::parse_view_pose(p.get("--view")));
+    if (p.has("--outward")) orient_outward(mesh);
     const vis::MeshGeometry geometry = vis::build_mesh_geometry(mesh);
     scene.mesh = &mesh;
     scene.geometry = &geometry;

@@ -19,4 +19,8 @@ void add_scene_options(ArgParser& parser);
 void apply_scene_options(const ArgParser& parser, const vis::RenderMode& mode, const vis::MeshGeometry& geometry,
                          vis::Scene& scene);
 
+// `--outward`: reverses every face of a closed, consistently oriented mesh with negative signed
+// volume. Returns whether it did.
+bool orient_outward(Mesh& mesh);
+
 }  // namespace baryviz::cli

@@ -46,7 +46,8 @@ ElementData average_to_vertices(const ElementData& data, const Mesh& mesh, const
     }
     ElementData out;
     out.element = Element::vertex;
-    out.name = data.name + " (averaged to vertices)";
+    out.name = data.name + " averaged to vertices";
+    out.magnitude = data.magnitude;
     out.values.resize(nv);
     for (std::size_t v = 0; v < nv; ++v) {
         out.values[v] = count[v] ? static_cast<float>(sum[v] / static_cast<double>(count[v]))

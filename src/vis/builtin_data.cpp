@@ -60,6 +60,14 @@ ElementData builtin_data(const MeshGeometry& g, std::string_view name, BoundaryP
     const Mesh& mesh = *g.mesh;
     ElementData d;
     d.name = std::string(name);
+    // The bounding radius R sets the size of curvature that matters (element_data.hpp).
+    const BoundingBox box = bounding_box(mesh);
+    const double radius = box.empty || !(box.diagonal() > 0.0) ? 1.0 : 0.5 * box.diagonal();
+    constexpr double kPi = 3.14159265358979323846;
+    if (name == "gaussian") d.magnitude = 1.0 / (radius * radius);
+    if (name == "mean" || name == "k1" || name == "k2") d.magnitude = 1.0 / radius;
+    if (name == "angle-defect" || name == "dihedral") d.magnitude = kPi;
+    if (name == "edge-mean") d.magnitude = kPi * radius;
     if (name == "gaussian" || name == "mean" || name == "k1" || name == "k2" || name == "angle-defect") {
         d.element = Element::vertex;
         const std::vector<double>& v = name == "gaussian" ? c.gaussian

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,18 +28,52 @@ void fill(ImageRGBA8& image, int x0, int y0, int x1, int y1, const Rgba& colour)
     }
 }
 
-std::string label(double v) {
+std::string label(double v, int digits) {
     if (v == 0.0) return "0";
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.3g", v);
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
     return buffer;
+}
+
+// The fewest significant digits (3 to 9) that print every value differently.
+int label_digits(const std::vector<double>& values) {
+    for (int digits = 3; digits < 9; ++digits) {
+        bool distinct = true;
+        for (std::size_t i = 1; i < values.size() && distinct; ++i) {
+            distinct = label(values[i], digits) != label(values[i - 1], digits);
+        }
+        if (distinct) return digits;
+    }
+    return 9;
+}
+
+// Words of `text` in at most two lines of at most `width` pixels (the second one cut short).
+std::vector<std::string> wrap_title(const std::string& text, int width, int scale) {
+    std::vector<std::string> lines(1);
+    std::string word;
+    std::istringstream in(text);
+    while (in >> word) {
+        std::string& line = lines.back();
+        const std::string joined = line.empty() ? word : line + " " + word;
+        if (text_width(joined, scale) <= width || line.empty()) {
+            line = joined;
+        } else if (lines.size() < 2) {
+            lines.push_back(word);
+        } else {
+            line = joined;
+        }
+    }
+    for (std::string& line : lines) {
+        while (line.size() > 1 && text_width(line, scale) > width) line.pop_back();
+    }
+    return lines;
 }
 
 int text_scale(int height) { return height >= 512 ? 2 : 1; }
 
 }  // namespace
 
-int colorbar_panel_width(int height) { return 104 * text_scale(height); }
+int colorbar_panel_width(int height) { return 112 * text_scale(height); }
 
 std::vector<double> nice_ticks(double lo, double hi, int max_ticks) {
     std::vector<double> ticks;
@@ -74,14 +109,13 @@ ImageRGBA8 append_colorbar(const ImageRGBA8& image, const ColorBar& bar) {
     const Rgba faint = dark ? Rgba{150, 150, 150, 255} : Rgba{110, 110, 110, 255};
     const int x0 = image.width;
 
-    // Title, shortened to fit.
-    std::string title(bar.title);
-    while (!title.empty() && text_width(title, s) > panel - 8 * s) title.pop_back();
-    draw_text(out, x0 + 4 * s, 5 * s, title, s, ink);
+    // Title, in one or two lines.
+    const std::vector<std::string> title = wrap_title(std::string(bar.title), panel - 8 * s, s);
+    for (std::size_t i = 0; i < title.size(); ++i) draw_text(out, x0 + 4 * s, (5 + 11 * static_cast<int>(i)) * s, title[i], s, ink);
 
     std::size_t missing = 0;
     for (float v : bar.values) missing += v != v ? 1 : 0;
-    const int top = 22 * s, bottom = image.height - (missing ? 18 : 10) * s;
+    const int top = (11 + 11 * static_cast<int>(title.size())) * s, bottom = image.height - (missing ? 18 : 10) * s;
     const int bar_height = bottom - top;
     if (bar_height < 8 || bar.map == nullptr) return out;
     const float lo = bar.range.lo, hi = bar.range.hi;
@@ -115,16 +149,20 @@ ImageRGBA8 append_colorbar(const ImageRGBA8& image, const ColorBar& bar) {
         const double t = (v - lo) / (static_cast<double>(hi) - lo);
         return bottom - static_cast<int>(t * bar_height + 0.5);
     };
-    auto tick = [&](double v, int row) {
-        fill(out, bar_x1, row, bar_x1 + 4 * s, row + s, ink);
-        draw_text(out, bar_x1 + 6 * s, row - 3 * s, label(v), s, ink);
-    };
-    tick(hi, top);
-    tick(lo, bottom - s);
+    std::vector<double> values = {lo};
+    std::vector<int> rows = {bottom - s};
     for (double v : nice_ticks(lo, hi, std::max(1, bar_height / (20 * s)))) {
         const int row = row_of(v);
         if (row - top < 11 * s || bottom - row < 11 * s) continue;
-        tick(v, row);
+        values.push_back(v);
+        rows.push_back(row);
+    }
+    values.push_back(hi);
+    rows.push_back(top);
+    const int digits = label_digits(values);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        fill(out, bar_x1, rows[i], bar_x1 + 4 * s, rows[i] + s, ink);
+        draw_text(out, bar_x1 + 6 * s, rows[i] - 3 * s, label(values[i], digits), s, ink);
     }
     if (missing) draw_text(out, x0 + 4 * s, image.height - 12 * s, "no data: " + std::to_string(missing), s, faint);
     return out;

@@ -8,6 +8,7 @@
 #include "baryviz/vis/scene.hpp"
 #include "baryviz/vis/shaders/debug.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -189,6 +190,19 @@ DataColouring data_colouring(const Scene& scene, const ElementData& displayed) {
     }
     c.computed = compute_range(spec, values);
     c.range = c.computed.range;
+    if (!scene.range && displayed.magnitude > 0.0) {
+        // Rounding noise around zero (element_data.hpp, magnitude) is shown as zero.
+        float largest = 0.0f;
+        for (float v : values) {
+            if (std::isfinite(v)) largest = std::max(largest, std::fabs(v));
+        }
+        if (largest <= 1e-6 * displayed.magnitude) {
+            const float m = static_cast<float>(displayed.magnitude);
+            c.range = {-m, m};
+            c.computed.range = c.range;
+            c.computed.fallback = true;
+        }
+    }
     const std::string name = !scene.colormap.empty()                     ? scene.colormap
                              : (c.range.lo < 0.0f && c.range.hi > 0.0f) ? "coolwarm"
                                                                          : "viridis";

@@ -17,7 +17,7 @@
 
 namespace baryviz::vis {
 
-// Vertex data are returned unchanged. The name becomes "<name> (averaged to vertices)".
+// Vertex data are returned unchanged. The name becomes "<name> averaged to vertices".
 ElementData average_to_vertices(const ElementData& data, const Mesh& mesh, const MeshTopology& topology);
 
 }  // namespace baryviz::vis

@@ -9,13 +9,15 @@
 // colour map clamps them), the bar, tick marks and labels at "nice" values (1, 2 or 5 × 10^k)
 // plus the range's two ends, the data's name at the top and, when some values are missing,
 // "no data: N" at the bottom. Text is stb_easy_font's (text.hpp), twice as large from 512
-// pixels of height up. Labels are printed with %.3g.
+// pixels of height up. Labels are printed with %.3g, or with as many more significant digits
+// (up to 9) as it takes to print neighbouring ticks differently.
 #include "baryviz/image/image.hpp"
 #include "baryviz/vis/colormap.hpp"
 #include "baryviz/vis/value_range.hpp"
 
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include <glm/vec4.hpp>
 

@@ -33,6 +33,11 @@ struct ElementData {
     Element element = Element::vertex;
     std::vector<float> values;  // one per element, in the numbering above; NaN = no data
     std::string name;           // what the values are ("gaussian", a file name), for captions
+    // The size of a value that matters, when known (0 otherwise): e.g. 1/R² for Gaussian
+    // curvature on a mesh of bounding radius R. Values all below 1e-6 of it are rounding noise
+    // around zero (a cylinder's Gaussian curvature, a plane's dihedral angles), and the automatic
+    // display range then shows them as zero instead of stretching the noise over the whole map.
+    double magnitude = 0.0;
 };
 
 // Throws InputError naming `data.name` when the value count is not element_count(...).

@@ -41,7 +41,7 @@ struct Lighting {
     // Data modes: the data colour is multiplied by m = data_floor + (1 − data_floor)·d, d in
     // [0, 1] the diffuse term of the lights (normalised by their total intensity), so lighting
     // shows the shape but never darkens a data colour below data_floor of itself.
-    float data_floor = 0.45f;
+    float data_floor = 0.6f;
 };
 
 // World-space light positions for a camera. `target` is the point the camera looks at (the

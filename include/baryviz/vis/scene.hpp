@@ -66,7 +66,8 @@ struct Scene {
     // has both signs, viridis otherwise.
     std::string colormap;
     // Display range (value_range.hpp); none = automatic: percentile:98 when the data have both
-    // signs (curvature has outliers), min-max otherwise.
+    // signs (curvature has outliers), min-max otherwise; and [-m, m] when every value is rounding
+    // noise below 1e-6·m, m the data's magnitude (element_data.hpp).
     std::optional<RangeSpec> range;
 
     // --- Lighting -----------------------------------------------------------------------------

@@ -51,7 +51,7 @@ struct PhongUniforms {
     std::array<WorldLight, kMaxLights> lights{};
     int light_count = 0;
     glm::vec3 eye{0.0f};
-    float data_floor = 0.45f;
+    float data_floor = 0.6f;
     float total_intensity = 1.0f;  // Σ_j of the lights' mean intensity, for data_modulation
 };
 

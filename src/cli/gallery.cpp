@@ -1,0 +1,358 @@
+// `baryviz gallery -o DIR [--meshes DIR]`: every mode on the built-in shapes (and on the meshes
+// of a folder), and DIR/index.html, a contact sheet that lays out the comparisons the thesis left
+// as TODO (§3.2.1, §3.5.1) and the edge-data comparison its abstract argues for.
+//
+// Each image is what one `baryviz render` command makes; the command is printed under it.
+#include "args.hpp"
+#include "commands.hpp"
+#include "scene_options.hpp"
+
+#include "baryviz/image/png.hpp"
+#include "baryviz/mesh/load.hpp"
+#include "baryviz/mesh/shapes.hpp"
+#include "baryviz/mesh/topology.hpp"
+#include "baryviz/util/atomic_file.hpp"
+#include "baryviz/util/error.hpp"
+#include "baryviz/vis/average_to_vertices.hpp"
+#include "baryviz/vis/builtin_data.hpp"
+#include "baryviz/vis/scene.hpp"
+#include "baryviz/vis/view_pose.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace baryviz::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// One mesh of the gallery.
+struct GalleryMesh {
+    std::string slug;      // folder name
+    std::string title;     // heading
+    std::string input;     // how `baryviz render` names it: "--shape S --view tilted" or a path
+    std::string note;      // said under the heading
+    Mesh mesh;
+};
+
+// One image: a mode with its data and options.
+struct Shot {
+    std::string key;  // file stem, unique per mesh
+    std::string mode;
+    std::string data;  // built-in quantity; empty: the mode's default (or none)
+    bool average = false;
+    bool colour_route = false;
+    bool borders = false;
+    bool wireframe = false;
+    int isolines = 0;
+    bool colorbar = false;
+    std::string caption;
+};
+
+// The shots, in the order of the "every mode" grid.
+std::vector<Shot> gallery_shots() {
+    return {
+        {"interpolate", "interpolate", "", false, false, false, false, 0, false,
+         "interpolate (1.4): per-vertex colours (the normal) interpolated"},
+        {"flat", "flat", "", false, false, false, false, 0, false, "flat (1.5): Phong at the centroid, face normal"},
+        {"gouraud", "gouraud", "", false, false, false, false, 0, false, "gouraud (1.6): Phong per vertex, interpolated"},
+        {"phong", "phong", "", false, false, false, false, 0, false, "phong (1.3): full Phong model per fragment"},
+        {"max-diagram", "max-diagram", "", false, false, false, false, 0, false,
+         "max-diagram (3.1, listing 1): corner of the largest coordinate"},
+        {"vertex-flat", "vertex-flat", "", false, false, false, false, 0, false,
+         "vertex-flat (3.2, listings 2-4): lighting per vertex, constant on its region"},
+        {"curvature-constant", "curvature-constant", "gaussian", false, false, false, false, 0, true,
+         "curvature-constant (3.4): Gaussian curvature constant per vertex region"},
+        {"curvature-gouraud", "curvature-gouraud", "gaussian", false, false, false, false, 0, true,
+         "curvature-gouraud (3.5): Gaussian curvature, value interpolated"},
+        {"curvature-gouraud-colour", "curvature-gouraud", "gaussian", false, true, false, false, 0, true,
+         "curvature-gouraud --interpolate colour: the thesis's route (listing 5), colours interpolated"},
+        {"curvature-constant-mean", "curvature-constant", "mean", false, false, true, false, 0, true,
+         "curvature-constant --data mean --borders: mean curvature per vertex region"},
+        {"curvature-gouraud-isolines", "curvature-gouraud", "mean", false, false, false, true, 8, true,
+         "curvature-gouraud --data mean --isolines 8 --wireframe"},
+        {"edge-regions", "edge-regions", "dihedral", false, false, false, false, 0, true,
+         "edge-regions: dihedral angle on the region of each edge"},
+        {"edge-linear", "edge-linear", "dihedral", false, false, false, false, 0, true,
+         "edge-linear: dihedral angle, Crouzeix-Raviart interpolant"},
+        {"edge-averaged", "interpolate", "dihedral", true, false, false, false, 0, true,
+         "interpolate --average-to-vertices: dihedral angle averaged to vertices, then interpolated"},
+        {"halfedge-regions", "edge-regions", "opposite-angle", false, false, true, false, 0, true,
+         "edge-regions on halfedge data: the angle opposite each side, per face"},
+        {"corner-regions", "curvature-constant", "angle", false, false, true, false, 0, true,
+         "curvature-constant on corner data: the interior angle of each corner"},
+        {"face-flat", "face-flat", "area", false, false, false, false, 0, true, "face-flat: triangle area per face"},
+    };
+}
+
+// The comparisons of the contact sheet: a title, what they show, and the shots side by side.
+struct Comparison {
+    std::string title;
+    std::string text;
+    std::vector<std::string> keys;
+};
+
+std::vector<Comparison> comparisons() {
+    return {
+        {"Flat per triangle vs Gouraud vs flat per vertex (thesis 3.2.1)",
+         "The thesis's comparison left as TODO. Flat shading (1.5) lights each triangle once, with its face normal at "
+         "the centroid; Gouraud shading (1.6) lights each vertex with its normal and interpolates the colours; flat "
+         "shading per vertex (3.2) lights each vertex the same way but paints the colour constant over the vertex's "
+         "max-diagram region, so facets become the dual cells around the vertices.",
+         {"flat", "gouraud", "vertex-flat"}},
+        {"Constant vs Gouraud Gaussian curvature (thesis 3.5.1)",
+         "The thesis's second TODO. The same per-vertex Gaussian curvature K(V)/A_Mixed(V), colour map and range: "
+         "constant over each vertex's max-diagram region (3.4), interpolated as a value and mapped per pixel (3.5, "
+         "this project's default), and the thesis's own route of listing 5 where each vertex's colour is "
+         "interpolated. Boundary vertices carry geodesic, not Gaussian, curvature and are drawn grey (no data).",
+         {"curvature-constant", "curvature-gouraud", "curvature-gouraud-colour"}},
+        {"Edge data: regions vs linear vs averaged to vertices",
+         "What the abstract argues for: the signed dihedral angle, a quantity that lives on the edges, shown where it "
+         "lives -- on the region of the edge opposite each pixel's smallest barycentric coordinate, and as the "
+         "Crouzeix-Raviart interpolant through the edge midpoints -- and, for comparison, the classic route that "
+         "first averages it to the vertices and then interpolates. All three use the colour range of the edge "
+         "values themselves; averaging visibly flattens the extremes.",
+         {"edge-regions", "edge-linear", "edge-averaged"}},
+    };
+}
+
+std::string html_escape(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+std::string format_float(float v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.9g", static_cast<double>(v));
+    return buffer;
+}
+
+// The built-in shapes of the gallery: coarse enough that the regions are visible.
+std::vector<GalleryMesh> builtin_meshes() {
+    struct Spec {
+        const char* shape;
+        bool tilted;
+        const char* title;
+    };
+    const Spec specs[] = {
+        {"icosphere:2", false, "Icosphere (level 2)"},
+        {"bumpy-sphere:3,0.15", false, "Bumpy sphere"},
+        {"torus:1,0.4,32,16", true, "Torus"},
+        {"genus2:3", true, "Genus-2 surface"},
+        {"saddle:12", true, "Saddle z = (x^2 - y^2)/2"},
+        {"cylinder:1,2,24,6", true, "Open cylinder"},
+        {"cube:3", true, "Cube"},
+    };
+    std::vector<GalleryMesh> out;
+    for (const Spec& s : specs) {
+        GalleryMesh m;
+        m.slug = std::string(s.shape);
+        std::replace_if(m.slug.begin(), m.slug.end(), [](char c) { return c == ':' || c == ',' || c == '.'; }, '_');
+        m.title = s.title;
+        m.input = std::string("--shape ") + s.shape + (s.tilted ? " --view tilted" : "");
+        m.mesh = vis::posed_mesh(make_shape(s.shape), s.tilted ? vis::ViewPose::tilted : vis::ViewPose::front);
+        out.push_back(std::move(m));
+    }
+    return out;
+}
+
+std::vector<GalleryMesh> folder_meshes(const std::string& folder) {
+    std::vector<fs::path> files;
+    std::error_code error;
+    for (const auto& entry : fs::directory_iterator(folder, error)) {
+        const std::string ext = entry.path().extension().string();
+        if (entry.is_regular_file() && (ext == ".obj" || ext == ".off" || ext == ".ply")) files.push_back(entry.path());
+    }
+    if (error) throw InputError("--meshes: cannot list '" + folder + "': " + error.message());
+    std::sort(files.begin(), files.end());
+    std::vector<GalleryMesh> out;
+    for (const fs::path& file : files) {
+        GalleryMesh m;
+        m.slug = "mesh_" + file.stem().string();
+        m.title = file.filename().string();
+        m.input = file.string();
+        m.mesh = load_mesh(file.string());
+        if (orient_outward(m.mesh)) {
+            m.input += " --outward";
+            m.note = "Its faces wind clockwise seen from outside (negative volume); --outward reverses them so that "
+                     "normals point outwards and the signs of mean curvature and dihedral angle are right.";
+        }
+        out.push_back(std::move(m));
+    }
+    return out;
+}
+
+struct Rendered {
+    std::string file;  // relative to DIR
+    std::string caption;
+    std::string command;
+};
+
+}  // namespace
+
+int run_gallery(int argc, char** argv) {
+    ArgParser p("gallery", "-o DIR [--meshes DIR] [options]",
+                "Renders every mode on the built-in shapes (and on each mesh of --meshes) and writes DIR/index.html, "
+                "a contact sheet with the thesis's comparisons.");
+    p.option("-o", "DIR", "output folder (created if needed)");
+    p.option("--meshes", "DIR", "also render every .obj/.off/.ply file of this folder (e.g. ../shared/meshes)");
+    p.option("--size", "N", "image side in pixels", "320");
+    p.option("--threads", "N", "worker threads, 0 = all cores (the images do not depend on it)", "0");
+    if (!p.parse(argc, argv)) return 0;
+    const std::string out = p.get("-o");
+    const int size = static_cast<int>(p.get_int("--size", 16, 4096));
+    const int threads = static_cast<int>(p.get_int("--threads", 0, 1024));
+
+    std::vector<GalleryMesh> meshes = builtin_meshes();
+    if (p.has("--meshes")) {
+        for (GalleryMesh& m : folder_meshes(p.get("--meshes"))) meshes.push_back(std::move(m));
+    }
+    std::error_code error;
+    fs::create_directories(out, error);
+    if (error) throw InputError("-o: cannot create '" + out + "': " + error.message());
+
+    const std::vector<Shot> shots = gallery_shots();
+    const std::size_t total = meshes.size() * shots.size();
+    std::size_t done = 0;
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::vector<Rendered>> rendered(meshes.size());
+
+    for (std::size_t mi = 0; mi < meshes.size(); ++mi) {
+        const GalleryMesh& gm = meshes[mi];
+        const vis::MeshGeometry geometry = vis::build_mesh_geometry(gm.mesh);
+        fs::create_directories(fs::path(out) / gm.slug, error);
+        if (error) throw InputError("-o: cannot create '" + (fs::path(out) / gm.slug).string() + "': " + error.message());
+        // The edge comparison shares the range of the raw edge values.
+        const vis::ElementData dihedral = vis::builtin_data(geometry, "dihedral");
+        vis::Scene range_scene;
+        const vis::DataColouring edge_colouring = vis::data_colouring(range_scene, dihedral);
+
+        // Lines every few pixels hide what they outline: no borders or wireframe on dense meshes.
+        const bool dense = gm.mesh.triangle_count() * 60 > static_cast<std::size_t>(size) * size;
+        for (const Shot& shot : shots) {
+            const auto t0 = std::chrono::steady_clock::now();
+            const vis::RenderMode& mode = vis::render_mode_by_name(shot.mode);
+            vis::Scene scene;
+            scene.mesh = &gm.mesh;
+            scene.geometry = &geometry;
+            scene.width = scene.height = size;
+            scene.state.threads = threads;
+            scene.background = glm::vec4(1.0f);
+            std::string command = "baryviz render " + gm.input + " --mode " + shot.mode;
+            const std::string data = !shot.data.empty() ? shot.data : std::string(mode.default_data);
+            if (!data.empty()) {
+                scene.data = vis::builtin_data(geometry, data);
+                if (!shot.data.empty()) command += " --data " + shot.data;
+            }
+            if (shot.average) {
+                scene.average_to_vertices = true;
+                command += " --average-to-vertices";
+            }
+            if (data == "dihedral") {
+                scene.range = vis::RangeSpec{vis::RangeMode::Explicit, 100.0, edge_colouring.range};
+                scene.colormap = std::string(edge_colouring.map->name());
+                command += " --range=" + format_float(edge_colouring.range.lo) + ":" +
+                           format_float(edge_colouring.range.hi) + " --colormap " + scene.colormap;
+            }
+            if (shot.colour_route) {
+                scene.interpolation = vis::InterpolationRoute::colour;
+                command += " --interpolate colour";
+            }
+            if (shot.borders && !dense) {
+                scene.borders = true;
+                command += " --borders";
+            }
+            if (shot.wireframe && !dense) {
+                scene.wireframe = true;
+                command += " --wireframe";
+            }
+            if (shot.isolines > 0) {
+                scene.isolines = shot.isolines;
+                command += " --isolines " + std::to_string(shot.isolines);
+            }
+            if (shot.colorbar) {
+                scene.colorbar = true;
+                command += " --colorbar";
+            }
+            command += " --background 1,1,1 --size " + std::to_string(size) + "x" + std::to_string(size);
+            const std::string file = gm.slug + "/" + shot.key + ".png";
+            command += " -o " + shot.key + ".png";
+            write_png((fs::path(out) / file).string(), vis::render_image(scene, mode));
+            std::string caption = shot.caption;
+            if (dense && (shot.borders || shot.wireframe)) caption += " (lines left out: the mesh is too dense at this size)";
+            rendered[mi].push_back({file, caption, command});
+            ++done;
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            std::printf("[%3zu/%zu] %-28s %-28s %6.3f s\n", done, total, gm.title.c_str(), shot.key.c_str(), seconds);
+            std::fflush(stdout);
+        }
+    }
+
+    // The contact sheet.
+    std::ostringstream html;
+    html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+            "<title>baryviz gallery</title>\n<style>\n"
+            "body{font-family:sans-serif;margin:24px;background:#fafafa;color:#222;max-width:1400px}\n"
+            "h1{font-size:22px}h2{font-size:18px;margin-top:36px}h3{font-size:15px;margin:18px 0 6px}\n"
+            ".row{display:flex;flex-wrap:wrap;gap:12px}\n"
+            "figure{margin:0;width:min-content}figure img{display:block;border:1px solid #ccc;image-rendering:pixelated}\n"
+            "figcaption{font-size:12px;margin-top:4px;min-width:" << size << "px}\n"
+            "code{font-size:10px;color:#666;word-break:break-all}\np{max-width:1000px}\n"
+            "</style>\n</head>\n<body>\n<h1>baryviz gallery</h1>\n"
+            "<p>Every visualization mode of <i>Barycentric Data Visualization for Triangle Meshes</i> (C. Volpini, "
+            "2018), rendered by the bit-reproducible CPU reference rasterizer. Each image is what the command under it "
+            "makes. Sections in parentheses are the thesis's.</p>\n";
+    auto figure = [&](const Rendered& r) {
+        html << "<figure><img src=\"" << html_escape(r.file) << "\" alt=\"" << html_escape(r.caption)
+             << "\"><figcaption>" << html_escape(r.caption) << "<br><code>" << html_escape(r.command)
+             << "</code></figcaption></figure>\n";
+    };
+    auto find = [&](std::size_t mesh, const std::string& key) -> const Rendered& {
+        const auto& list = rendered[mesh];
+        for (std::size_t i = 0; i < shots.size(); ++i) {
+            if (shots[i].key == key) return list[i];
+        }
+        throw std::logic_error("gallery: no shot " + key);
+    };
+    for (const Comparison& c : comparisons()) {
+        html << "<h2>" << html_escape(c.title) << "</h2>\n<p>" << html_escape(c.text) << "</p>\n";
+        for (std::size_t mi = 0; mi < meshes.size(); ++mi) {
+            html << "<h3>" << html_escape(meshes[mi].title) << "</h3>\n<div class=\"row\">\n";
+            for (const std::string& key : c.keys) figure(find(mi, key));
+            html << "</div>\n";
+        }
+    }
+    html << "<h2>Every mode</h2>\n";
+    for (std::size_t mi = 0; mi < meshes.size(); ++mi) {
+        html << "<h3>" << html_escape(meshes[mi].title) << " (" << meshes[mi].mesh.triangle_count()
+             << " triangles)</h3>\n";
+        if (!meshes[mi].note.empty()) html << "<p>" << html_escape(meshes[mi].note) << "</p>\n";
+        html << "<div class=\"row\">\n";
+        for (const Rendered& r : rendered[mi]) figure(r);
+        html << "</div>\n";
+    }
+    html << "</body>\n</html>\n";
+    const std::string index = (fs::path(out) / "index.html").string();
+    write_file_atomically(index, html.str());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("wrote %zu images and %s in %.1f s\n", done, index.c_str(), seconds);
+    return 0;
+}
+
+}  // namespace baryviz::cli

@@ -1,0 +1,104 @@
+// The golden images of reference_images/: every manifest command is run again with the
+// `baryviz` executable and must give exactly the golden pixels (and their recorded SHA-256).
+// Regenerate them with `baryviz reference regenerate reference_images` when a change of the
+// images is intended, and say in the commit which images changed and why.
+#include "baryviz/image/hash.hpp"
+#include "baryviz/image/png.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Line {
+    std::string digest, size, file, command;
+};
+
+const fs::path kDir = fs::path(BARYVIZ_SOURCE_DIR) / "reference_images";
+
+std::vector<Line> manifest() {
+    std::ifstream in(kDir / "manifest.tsv");
+    REQUIRE(in.good());
+    std::vector<Line> lines;
+    std::string text;
+    while (std::getline(in, text)) {
+        if (text.empty() || text[0] == '#') continue;
+        std::vector<std::string> f;
+        std::istringstream fields(text);
+        std::string field;
+        while (std::getline(fields, field, '\t')) f.push_back(field);
+        REQUIRE(f.size() == 4);
+        lines.push_back({f[0], f[1], f[2], f[3]});
+    }
+    return lines;
+}
+
+// The manifest's command with the executable's path and the output redirected.
+std::string shell_command(std::string command, const std::string& output) {
+    const std::string prefix = "baryviz ";
+    REQUIRE(command.compare(0, prefix.size(), prefix) == 0);
+    const std::size_t o = command.rfind(" -o ");
+    REQUIRE(o != std::string::npos);
+    command = command.substr(prefix.size(), o - prefix.size());
+    return std::string("'") + BARYVIZ_CLI_PATH + "' " + command + " -o '" + output + "' > /dev/null";
+}
+
+}  // namespace
+
+TEST_CASE("reference images: the manifest lists every golden PNG, and each is small") {
+    const std::vector<Line> lines = manifest();
+    CHECK(lines.size() >= 20);
+    std::set<std::string> listed, present;
+    for (const Line& l : lines) listed.insert(l.file);
+    for (const auto& entry : fs::directory_iterator(kDir)) {
+        if (entry.path().extension() == ".png") present.insert(entry.path().filename().string());
+    }
+    CHECK(listed == present);
+    for (const Line& l : lines) {
+        CAPTURE(l.file);
+        // 256×256, plus the colour bar's panel where there is one.
+        const bool colorbar = l.command.find("--colorbar") != std::string::npos;
+        CHECK(l.size == (colorbar ? "368x256" : "256x256"));
+        CHECK(l.command.find(" --size 256x256 ") != std::string::npos);
+    }
+}
+
+TEST_CASE("reference images: every command re-renders identical pixels") {
+    const std::vector<Line> lines = manifest();
+    const fs::path scratch = fs::temp_directory_path() / ("baryviz-vis-reference-" + std::to_string(::getpid()));
+    fs::create_directories(scratch);
+    std::set<std::string> modes;
+    for (const Line& l : lines) {
+        CAPTURE(l.file);
+        CAPTURE(l.command);
+        const baryviz::ImageRGBA8 golden = baryviz::read_png((kDir / l.file).string());
+        CHECK(baryviz::sha256_hex(golden) == l.digest);
+        const std::string output = (scratch / l.file).string();
+        REQUIRE(std::system(shell_command(l.command, output).c_str()) == 0);
+        const baryviz::ImageRGBA8 again = baryviz::read_png(output);
+        CHECK(again.width == golden.width);
+        CHECK(again.height == golden.height);
+        CHECK(again.pixels == golden.pixels);
+        const std::size_t m = l.command.find(" --mode ");
+        if (m != std::string::npos) modes.insert(l.command.substr(m + 8, l.command.find(' ', m + 8) - m - 8));
+    }
+    fs::remove_all(scratch);
+    // Every mode of `baryviz render --help` has at least one golden image.
+    for (const char* mode : {"barycentric", "primitive-id", "depth", "interpolate", "flat", "gouraud", "phong",
+                             "max-diagram", "vertex-flat", "curvature-constant", "curvature-gouraud", "edge-regions",
+                             "edge-linear", "face-flat"}) {
+        CAPTURE(mode);
+        CHECK(modes.count(mode) == 1);
+    }
+}
