@@ -1,10 +1,8 @@
-// cube and genus2: the boundary of a set of unit voxels, each exposed voxel face split into k×k
-// quads (two triangles each). Positions come from integer lattice coordinates, so the copies a
-// vertex gets from neighbouring faces are bitwise equal and welding them is exact. genus2 then
-// rounds the slab with Taubin's λ|μ smoothing (Taubin, "A signal processing approach to fair
-// surface design", SIGGRAPH 1995), which keeps the connectivity and hence the genus.
+// cube: the boundary of a set of unit voxels, each exposed voxel face split into k×k quads (two
+// triangles each). Positions come from integer lattice coordinates, so the copies a vertex gets
+// from neighbouring faces are bitwise equal and welding them is exact. (genus2 is a smooth
+// implicit surface now: shape_genus2.cpp.)
 #include "baryviz/mesh/shapes.hpp"
-#include "baryviz/mesh/topology.hpp"
 #include "baryviz/mesh/weld.hpp"
 
 #include <array>
@@ -65,39 +63,6 @@ Mesh make_cube(int n) {
     Mesh m = voxel_surface({{0, 0, 0}}, n);
     for (auto& p : m.positions) p = p * 2.0 - 1.0;  // [0,1]³ -> [−1,1]³, exact in binary
     m.source = "cube:" + std::to_string(n);
-    return m;
-}
-
-Mesh make_genus2(int k) {
-    // A 5×3×1 slab with two 1×1 holes at (1,1) and (3,1): closed, manifold, genus 2.
-    std::set<Voxel> voxels;
-    for (int x = 0; x < 5; ++x) {
-        for (int y = 0; y < 3; ++y) {
-            if (y == 1 && (x == 1 || x == 3)) continue;
-            voxels.insert({x, y, 0});
-        }
-    }
-    Mesh m = voxel_surface(voxels, k);
-    // Taubin smoothing with the uniform (umbrella) Laplacian; Jacobi updates in vertex order.
-    const MeshTopology topo = build_topology(m);
-    const int iterations = 40 * k;
-    std::vector<glm::dvec3> delta(m.positions.size());
-    for (int it = 0; it < 2 * iterations; ++it) {
-        const double factor = (it % 2 == 0) ? 0.5 : -0.53;
-        for (std::uint32_t v = 0; v < m.positions.size(); ++v) {
-            glm::dvec3 sum(0.0);
-            const auto edges = topo.edges_of_vertex(v);
-            for (auto e : edges) {
-                const auto& edge = topo.edges[e];
-                sum += m.positions[edge[0] == v ? edge[1] : edge[0]];
-            }
-            delta[v] = sum / static_cast<double>(edges.size()) - m.positions[v];
-        }
-        for (std::size_t v = 0; v < m.positions.size(); ++v) m.positions[v] += factor * delta[v];
-    }
-    // Centre on the origin, longest side 2.
-    for (auto& p : m.positions) p = (p - glm::dvec3(2.5, 1.5, 0.5)) * 0.4;
-    m.source = "genus2:" + std::to_string(k);
     return m;
 }
 

@@ -8,7 +8,8 @@
 //   icosphere[:level]                 unit sphere, subdivided icosahedron: 20·4^level faces
 //   uvsphere[:stacks,slices]          unit sphere, latitude/longitude grid with one vertex per pole
 //   torus[:R,r,U,V]                   ring torus, major radius R, minor radius r < R, U×V grid
-//   genus2[:k]                        closed genus-2 surface: a smoothed slab with two holes
+//   genus2[:k]                        closed genus-2 surface: two tori blended smoothly (implicit,
+//                                     polygonized at k grid cells per tube radius, projected)
 //   cylinder[:r,h,segments,rings]     open tube of radius r and height h around the z axis
 //   saddle[:n,c]                      open patch z = c(x² − y²)/2 over [−1,1]², n×n quads
 //   bumpy-sphere[:level,amplitude]    icosphere displaced radially: bumps with K > 0 and K < 0
