@@ -154,7 +154,7 @@ std::vector<GalleryMesh> builtin_meshes() {
         {"icosphere:2", false, "Icosphere (level 2)"},
         {"bumpy-sphere:3,0.15", false, "Bumpy sphere"},
         {"torus:1,0.4,32,16", true, "Torus"},
-        {"genus2:3", true, "Genus-2 surface"},
+        {"genus2", true, "Genus-2 surface"},
         {"saddle:12", true, "Saddle z = (x^2 - y^2)/2"},
         {"cylinder:1,2,24,6", true, "Open cylinder"},
         {"cube:3", true, "Cube"},

@@ -71,8 +71,8 @@ constexpr ReferenceCase kCases[] = {
     {"face-flat-area-bumpy-sphere", "--shape bumpy-sphere:2 --mode face-flat --data area --wireframe"},
     {"face-flat-cylinder-range",
      "--shape cylinder:1,2,16,4 --view tilted --mode face-flat --data area --colormap coolwarm --range=0:0.5 --borders"},
-    {"curvature-gouraud-genus2-turbo",
-     "--shape genus2:1 --view tilted --mode curvature-gouraud --colormap turbo --range percentile:95"},
+    {"curvature-gouraud-torus-turbo",
+     "--shape torus:1,0.4,24,12 --view tilted --mode curvature-gouraud --colormap turbo --range percentile:95"},
 };
 
 constexpr const char* kSize = "256x256";
