@@ -8,6 +8,7 @@ int run_compare(int argc, char** argv);
 int run_info(int argc, char** argv);
 int run_shapes(int argc, char** argv);
 int run_curvature(int argc, char** argv);
+int run_convert(int argc, char** argv);
 int run_gallery(int argc, char** argv);
 int run_reference(int argc, char** argv);
 

@@ -25,6 +25,7 @@ const Command kCommands[] = {
     {"info", "print a mesh's counts, topology (boundaries, genus, non-manifold parts) and bounding box", baryviz::cli::run_info},
     {"shapes", "list the built-in shapes (--shape NAME[:params]) and their parameters", baryviz::cli::run_shapes},
     {"curvature", "Gaussian, mean and principal curvature per vertex or edge, as CSV, with a summary", baryviz::cli::run_curvature},
+    {"convert", "write a mesh or built-in shape as PLY, OBJ or OFF, exactly as baryviz reads it", baryviz::cli::run_convert},
     {"gallery", "render every visualization mode on the built-in shapes into an HTML contact sheet", baryviz::cli::run_gallery},
     {"reference", "regenerate or check the golden images of reference_images/ (pixel-exact)", baryviz::cli::run_reference},
 };
