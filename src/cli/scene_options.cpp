@@ -59,7 +59,7 @@ void add_scene_options(ArgParser& p) {
     p.option("--colormap", "NAME", "auto (coolwarm for a range with both signs, else viridis) or one of: " + colormap_list(),
              "auto");
     p.option("--range", "SPEC",
-             "display range: auto (percentile:98 for signed data, else min-max), min-max, symmetric, percentile:P, A:B "
+             "display range: auto (percentile:95 for signed data, else min-max), min-max, symmetric, percentile:P, A:B "
              "(write --range=-1:2 for a negative bound)",
              "auto");
     p.flag("--unlit", "data modes: raw map colours, without the diffuse-light modulation");

@@ -186,7 +186,7 @@ DataColouring data_colouring(const Scene& scene, const ElementData& displayed) {
     if (scene.range) {
         spec = *scene.range;
     } else if (signed_data) {
-        spec = parse_range_spec("percentile:98");
+        spec = parse_range_spec("percentile:95");
     }
     c.computed = compute_range(spec, values);
     c.range = c.computed.range;

@@ -65,8 +65,9 @@ struct Scene {
     // Colour map by name (colormap.hpp); empty = automatic: coolwarm when the displayed range
     // has both signs, viridis otherwise.
     std::string colormap;
-    // Display range (value_range.hpp); none = automatic: percentile:98 when the data have both
-    // signs (curvature has outliers), min-max otherwise; and [-m, m] when every value is rounding
+    // Display range (value_range.hpp); none = automatic: percentile:95 when the data have both
+    // signs (curvature has outliers: on scanned meshes 98 still lets a few tiny-area vertices
+    // wash out the rest), min-max otherwise; and [-m, m] when every value is rounding
     // noise below 1e-6·m, m the data's magnitude (element_data.hpp).
     std::optional<RangeSpec> range;
 
