@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -148,4 +149,51 @@ TEST_CASE("edge-linear: the interpolant equals the edge value at every edge midp
     std::set<Rgb8> distinct;
     for (int x = 20; x < 230; x += 3) distinct.insert(image.at(x, 60));
     CHECK(distinct.size() > 10);
+}
+
+TEST_CASE("interpolate under perspective: the value of the surface point each pixel sees (smooth, not noperspective)") {
+    // A triangle steeply inclined to the view, so that screen-linear interpolation would be far off.
+    const Mesh mesh = test::window_mesh({{-1.0, -1.0, -3.0}, {1.0, -1.0, 1.0}, {0.0, 1.0, -1.0}}, {{0, 1, 2}});
+    auto f = [](const glm::dvec3& p) { return 0.5 + 0.1 * p.x + 0.1 * p.y + 0.1 * p.z; };
+    vis::Scene scene = test::window_scene(mesh, kSize);
+    scene.camera_mode = vis::CameraMode::automatic;
+    vis::ElementData data{vis::Element::vertex, {}, "linear"};
+    for (const glm::dvec3& p : mesh.positions) data.values.push_back(static_cast<float>(f(p)));
+    scene.data = data;
+    scene.colormap = "viridis";
+    scene.range = vis::parse_range_spec("0:1");
+    const test::WindowImage image = test::render_window(scene, "interpolate");
+    const vis::Camera camera = vis::scene_camera(scene);
+    const glm::dmat4 inverse = glm::inverse(glm::dmat4(camera.view_projection));
+    const glm::dvec3 a = mesh.positions[0], b = mesh.positions[1], c = mesh.positions[2];
+    const glm::dvec3 normal = glm::cross(b - a, c - a);
+    const vis::ColorMap& map = vis::colormap_by_name("viridis");
+    long tested = 0, off = 0;
+    double perspective_matters = 0.0;  // largest |f(P) − f at the screen-linear point|, in map units
+    for (int y = 0; y < kSize; ++y) {
+        for (int x = 0; x < kSize; ++x) {
+            const glm::dvec2 ndc(2.0 * (x + 0.5) / kSize - 1.0, 2.0 * (y + 0.5) / kSize - 1.0);
+            const glm::dvec4 n4 = inverse * glm::dvec4(ndc, -1.0, 1.0), f4 = inverse * glm::dvec4(ndc, 1.0, 1.0);
+            const glm::dvec3 near = glm::dvec3(n4) / n4.w, far = glm::dvec3(f4) / f4.w;
+            const double t = glm::dot(a - near, normal) / glm::dot(far - near, normal);
+            const glm::dvec3 p = near + t * (far - near);
+            // Barycentrics of p in 3D, and of the pixel centre in window space.
+            const glm::dvec3 n = normal / glm::dot(normal, normal);
+            const glm::dvec3 l(glm::dot(glm::cross(c - b, p - b), n), glm::dot(glm::cross(a - c, p - c), n),
+                               glm::dot(glm::cross(b - a, p - a), n));
+            if (std::min({l.x, l.y, l.z}) < 0.03) continue;
+            auto window = [&](const glm::dvec3& q) {
+                const glm::dvec4 clip = glm::dmat4(camera.view_projection) * glm::dvec4(q, 1.0);
+                return glm::dvec2((clip.x / clip.w + 1.0) * kSize / 2.0, (clip.y / clip.w + 1.0) * kSize / 2.0);
+            };
+            const glm::dvec3 s = test::barycentric(window(a), window(b), window(c), {x + 0.5, y + 0.5});
+            perspective_matters = std::max(perspective_matters, std::fabs(f(p) - (s.x * f(a) + s.y * f(b) + s.z * f(c))));
+            ++tested;
+            const Rgb8 expected = test::quantise(map.map(static_cast<float>(f(p)), {0.0f, 1.0f}));
+            off += max_channel_difference(image.at(x, y), expected) > 2 ? 1 : 0;
+        }
+    }
+    CHECK(tested > 3000);
+    CHECK(perspective_matters > 0.05);  // noperspective interpolation would be visibly wrong
+    CHECK(off == 0);
 }
