@@ -13,7 +13,7 @@
 //   fragment shader listing 4's max diagram picks the wedge; its value is mapped per fragment
 //                   (the same colour listing 5 would give), then border blend, light, overlays.
 // Boundary and invalid vertices have no value (builtin_data.hpp): their regions are no-data grey.
-#include "baryviz/vis/shaders/surface.hpp"
+#include "baryviz/vis/shaders/regions.hpp"
 
 namespace baryviz::vis {
 

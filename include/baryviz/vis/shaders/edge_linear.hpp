@@ -10,7 +10,7 @@
 // midpoints, so f equals f_e at every edge midpoint; it is continuous across an edge only there.
 // The value is mapped per fragment; isolines apply. Halfedge data are interpolated the same way
 // inside each face with the face's own side values.
-#include "baryviz/vis/shaders/max_diagram.hpp"
+#include "baryviz/vis/shaders/regions.hpp"
 
 namespace baryviz::vis {
 

@@ -6,11 +6,11 @@
 // third it forms a kite around the edge. Halfedge data use the same rule inside each face with
 // the face's own value for its side (so the kite's two halves may differ).
 //
-// Stages: RegionVertexShader (max_diagram.hpp); the region geometry stage with the three side
+// Stages: RegionVertexShader (regions.hpp); the region geometry stage with the three side
 // values fetched per face (wedge i = the edge opposite corner i: topology face_edges[f][i], or
 // halfedge 3f + i); this fragment shader: argmin of coords, the map per fragment, then the
 // border blend, light and overlays.
-#include "baryviz/vis/shaders/max_diagram.hpp"
+#include "baryviz/vis/shaders/regions.hpp"
 
 namespace baryviz::vis {
 

@@ -4,7 +4,7 @@
 // triangles" without first averaging it to the vertices). The region geometry stage fetches the
 // face's value by gl_PrimitiveIDIn (all three wedges carry it); the fragment shader maps it,
 // lights it with the interpolated normal, and draws borders (the triangle edges) and wireframe.
-#include "baryviz/vis/shaders/max_diagram.hpp"
+#include "baryviz/vis/shaders/regions.hpp"
 
 namespace baryviz::vis {
 

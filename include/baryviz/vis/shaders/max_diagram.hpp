@@ -5,28 +5,12 @@
 // the else branch, red, as there). The regions are the cells vertex–edge midpoint–centroid–edge
 // midpoint, one third of the triangle's area each.
 //
-// Stages: a vertex shader passing position and normal; the region geometry stage of listing 3
-// (surface.hpp, WedgeGeometryShader) that emits `coords`; the fragment shader of listing 1,
+// Stages: RegionVertexShader (position and normal through); the region geometry stage of listing 3
+// (regions.hpp, WedgeGeometryShader) that emits `coords`; the fragment shader of listing 1,
 // followed by the shared region finish (border blend, lighting, border lines, wireframe).
-#include "baryviz/vis/shaders/surface.hpp"
+#include "baryviz/vis/shaders/regions.hpp"
 
 namespace baryviz::vis {
-
-// Position and normal through; no per-vertex payload.
-struct RegionVertexShader {
-    using Input = SurfaceVertex;
-    using Output = RegionInputVertex;
-    glm::mat4 view_projection;
-    Output operator()(const SurfaceVertex& in) const {
-        Output o;
-        o.position = clip_position(view_projection, in.position);
-        o.smooth.world_position = in.position;
-        o.smooth.world_normal = in.normal;
-        o.flat.colour = in.colour;
-        o.flat.value = in.value;
-        return o;
-    }
-};
 
 // Listing 1's three colours, indexed by corner.
 inline glm::vec3 max_diagram_colour(int corner) {

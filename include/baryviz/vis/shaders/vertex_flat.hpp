@@ -6,11 +6,11 @@
 //   vertex shader   listing 2: the Phong colour at the vertex with its normal (phong_model.hpp)
 //                   as `vertex_color`;
 //   geometry shader listing 3: coords = (1,0,0), (0,1,0), (0,0,1) and the three wedge colours as
-//                   flat outputs (WedgeGeometryShader, surface.hpp);
+//                   flat outputs (WedgeGeometryShader, regions.hpp);
 //   fragment shader listing 4: the wedge colour of the largest coordinate, ties broken as the
 //                   listing does; then the border blend and overlays (no further lighting: the
 //                   colour is already lit).
-#include "baryviz/vis/shaders/surface.hpp"
+#include "baryviz/vis/shaders/regions.hpp"
 
 namespace baryviz::vis {
 

@@ -1,0 +1,127 @@
+#pragma once
+// What the region modes share (max-diagram, vertex-flat, curvature-constant, edge-regions,
+// edge-linear, face-flat): the geometry stage of the thesis's listing 3, which hands the fragment
+// shader barycentric `coords` and the triangle's three wedges as flat inputs; the max-diagram
+// and edge-region rules; and the finishing steps of a region fragment (border blend, light,
+// border lines, wireframe).
+#include "baryviz/vis/shaders/surface.hpp"
+
+namespace baryviz::vis {
+
+// What a region mode's vertex shader hands the geometry stage per vertex, besides the varyings
+// (GLSL: `out vec4 vertex_color; out float value;`, read there as arrays of three).
+struct VertexPayload {
+    glm::vec3 colour;  // listing 2's vertex_color (vertex-flat) or listing 5's (curvature colours)
+    float value;       // the vertex's data value (NaN = no data)
+};
+using RegionInputVertex = ShaderVertex<SurfaceVaryings, None, VertexPayload>;
+
+// The vertex shader of the region modes without per-vertex lighting: position and normal
+// through, the buffer's value and colour as the per-vertex payload.
+struct RegionVertexShader {
+    using Input = SurfaceVertex;
+    using Output = RegionInputVertex;
+    glm::mat4 view_projection;
+    Output operator()(const SurfaceVertex& in) const {
+        Output o;
+        o.position = clip_position(view_projection, in.position);
+        o.smooth.world_position = in.position;
+        o.smooth.world_normal = in.normal;
+        o.flat.colour = in.colour;
+        o.flat.value = in.value;
+        return o;
+    }
+};
+
+// Output of the region geometry stage (listing 3): the varyings, the corner's barycentric
+// coordinate vector `coords`, and the triangle's three wedge values and colours as flat inputs.
+struct RegionVaryings {
+    glm::vec3 world_position;
+    glm::vec3 world_normal;
+    glm::vec3 coords;  // (1,0,0), (0,1,0), (0,0,1) at the corners, interpolated
+};
+struct Wedges {
+    std::array<glm::vec3, 3> colour;  // listing 3's wedge_color[3]
+    glm::vec3 value;                  // the three wedge values (vertex, corner, edge or face data)
+};
+using RegionVertex = ShaderVertex<RegionVaryings, None, Wedges>;
+
+// The region geometry stage (listing 3), shared by every region mode: emits the triangle
+// unchanged with coords = e_i at corner i and the wedges as flat attributes. The wedge values
+// come from the vertices (vertex data, listing 3's `in vertex_color[3]`) or, when `per_face` is
+// set, are fetched by gl_PrimitiveIDIn from a per-face buffer of three values in corner order
+// (GLSL: texelFetch on a buffer texture): corner data, the edges opposite the corners, the
+// face's halfedges, or the face's value three times.
+struct WedgeGeometryShader {
+    using Output = RegionVertex;
+    std::span<const glm::vec3> per_face;  // empty: take the values from the vertices
+    void operator()(const std::array<RegionInputVertex, 3>& gl_in, std::uint32_t primitive_id,
+                    Emitter<RegionVertex>& out) const {
+        Wedges wedges;
+        for (int i = 0; i < 3; ++i) wedges.colour[i] = gl_in[i].flat.colour;
+        wedges.value = per_face.empty() ? glm::vec3(gl_in[0].flat.value, gl_in[1].flat.value, gl_in[2].flat.value)
+                                        : per_face[primitive_id];
+        for (int i = 0; i < 3; ++i) {
+            RegionVertex v;
+            v.position = gl_in[i].position;
+            v.smooth.world_position = gl_in[i].smooth.world_position;
+            v.smooth.world_normal = gl_in[i].smooth.world_normal;
+            v.smooth.coords = glm::vec3(i == 0 ? 1.0f : 0.0f, i == 1 ? 1.0f : 0.0f, i == 2 ? 1.0f : 0.0f);
+            v.flat = wedges;
+            out.emit_vertex(v);
+        }
+        out.end_primitive();
+    }
+};
+
+// Listing 4's max diagram: the index of the largest coordinate, ties as the listing breaks them
+// (x > y ? (x > z ? 0 : 2) : (y > z ? 1 : 2)). Listing 1 breaks ties the same way.
+inline int max_diagram_corner(const glm::vec3& c) {
+    if (c[0] > c[1]) return c[0] > c[2] ? 0 : 2;
+    return c[1] > c[2] ? 1 : 2;
+}
+
+// The corner with the second largest coordinate (the neighbouring region across the nearest
+// max-diagram border).
+inline int runner_up_corner(const glm::vec3& c, int winner) {
+    const int a = (winner + 1) % 3, b = (winner + 2) % 3;
+    return c[a] >= c[b] ? a : b;
+}
+
+// The edge-region rule: the index of the smallest coordinate (the region of the edge opposite
+// that corner), ties to the lower index; and the second smallest.
+inline int min_coordinate_corner(const glm::vec3& c) {
+    if (c[0] <= c[1]) return c[0] <= c[2] ? 0 : 2;
+    return c[1] <= c[2] ? 1 : 2;
+}
+inline int second_smallest_corner(const glm::vec3& c, int winner) {
+    const int a = (winner + 1) % 3, b = (winner + 2) % 3;
+    return c[a] <= c[b] ? a : b;
+}
+
+// The border between regions `winner` and `other` is where coords[winner] = coords[other];
+// returns the pixel distance to it (difference over its fwidth).
+template <class V>
+float region_border_distance(const Fragment<V>& f, int winner, int other) {
+    auto gap = [winner, other](const Fragment<V>& q) { return q.smooth.coords[winner] - q.smooth.coords[other]; };
+    return pixel_distance(gap(f), fwidth(f, gap));
+}
+
+// The finishing steps of a region mode's fragment: blend with the neighbouring region's colour
+// across the border (antialias), light, then border lines and wireframe.
+//   `border_px`   distance to the region border inside the triangle;
+//   `edges_are_borders`  corner, halfedge and face data change at triangle edges too.
+template <class V>
+glm::vec3 finish_region(const Fragment<V>& f, const DataUniforms& u, glm::vec3 colour, const glm::vec3& neighbour,
+                        float border_px, bool edges_are_borders) {
+    if (u.overlay.antialias) colour = mix3(neighbour, colour, region_weight(border_px));
+    colour = u.shade(colour, f.smooth.world_position, f.smooth.world_normal);
+    if (u.overlay.borders) {
+        float d = border_px;
+        if (edges_are_borders) d = std::min(d, triangle_edge_distance(f));
+        colour = mix3(colour, u.overlay.border_colour, line_coverage(d, u.overlay.border_width));
+    }
+    return apply_wireframe(f, u.overlay, colour);
+}
+
+}  // namespace baryviz::vis

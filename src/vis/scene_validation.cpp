@@ -1,0 +1,65 @@
+// Whether a scene fits its mode (scene.hpp, validate_scene).
+#include "baryviz/util/error.hpp"
+#include "baryviz/vis/scene.hpp"
+
+#include <string>
+
+namespace baryviz::vis {
+
+namespace {
+
+constexpr unsigned kVertex = element_bit(Element::vertex);
+
+std::string element_list(unsigned elements) {
+    std::string s;
+    for (Element e : {Element::vertex, Element::edge, Element::halfedge, Element::corner, Element::face}) {
+        if (elements & element_bit(e)) s += (s.empty() ? "" : " or ") + std::string(to_string(e));
+    }
+    return s;
+}
+
+std::string modes_showing(Element e) {
+    std::string s;
+    for (const RenderMode& m : render_modes()) {
+        if (m.data != DataUse::none && (m.elements & element_bit(e))) s += (s.empty() ? "" : ", ") + std::string(m.name);
+    }
+    return s;
+}
+
+}  // namespace
+
+void validate_scene(const Scene& scene, const RenderMode& mode) {
+    if (scene.mesh == nullptr) throw InputError("render: no mesh");
+    const std::string name(mode.name);
+    if (mode.data == DataUse::none && scene.data) {
+        throw InputError("mode " + name + " shows no data (it takes no --data or data file); data modes: " +
+                         modes_showing(Element::vertex) + ", " + modes_showing(Element::edge) + ", face-flat");
+    }
+    if (mode.data == DataUse::required && !scene.data) throw InputError("mode " + name + " needs data (--data or a data file)");
+    if (scene.data) {
+        const Element shown = scene.average_to_vertices ? Element::vertex : scene.data->element;
+        if (!(mode.elements & element_bit(shown))) {
+            std::string hint = "modes for " + std::string(to_string(shown)) + " data: " + modes_showing(shown);
+            if (shown != Element::vertex && (mode.elements & kVertex)) hint += "; or add --average-to-vertices";
+            throw InputError("mode " + name + " shows " + element_list(mode.elements) + " data, not " +
+                             std::string(to_string(shown)) + " data ('" + scene.data->name + "'); " + hint);
+        }
+        if (scene.geometry) check_element_count(*scene.data, scene.geometry->topology);
+    }
+    if (scene.average_to_vertices && !scene.data) throw InputError("--average-to-vertices needs data");
+    if (scene.isolines < 0 || scene.isolines > 1000) throw InputError("--isolines: expected 0..1000");
+    if (scene.isolines > 0 && !mode.interpolated) {
+        throw InputError("--isolines applies to the interpolated modes (interpolate with data, curvature-gouraud, "
+                         "edge-linear), not to " + name);
+    }
+    if (scene.isolines > 0 && !scene.data) throw InputError("--isolines needs data");
+    if (scene.interpolation == InterpolationRoute::colour && !(mode.name == "interpolate" || mode.name == "curvature-gouraud")) {
+        throw InputError("--interpolate colour applies to interpolate and curvature-gouraud, not to " + name);
+    }
+    if (scene.borders && !mode.regions) throw InputError("--borders applies to the region modes, not to " + name);
+    if (!(scene.wireframe_width > 0.0f && scene.wireframe_width <= 64.0f)) {
+        throw InputError("--wireframe-width: expected a width in (0, 64] pixels");
+    }
+}
+
+}  // namespace baryviz::vis
