@@ -110,6 +110,10 @@ ElementData parse_element_data(const std::string& text, const std::string& name,
         }
         std::vector<double> numbers(columns);
         for (std::size_t i = 0; i < columns; ++i) {
+            if (header && i == value_column && line.fields[i].empty()) {  // no value: no data
+                numbers[i] = std::numeric_limits<double>::quiet_NaN();
+                continue;
+            }
             const auto v = parse_double(line.fields[i]);
             if (!v) throw InputError(at + "'" + line.fields[i] + "' is not a number");
             numbers[i] = *v;

@@ -99,6 +99,19 @@ TEST_CASE("render cli: unknown names and misplaced options exit 2 and say what i
     CHECK(contains(r.output, "faces.txt:3: 'three' is not a number"));
 }
 
+TEST_CASE("render cli: the CSV that baryviz curvature writes is read back, empty values as no data") {
+    Scratch s;
+    const std::string csv = s.file("dihedral.csv");
+    Run r = run("curvature --shape saddle:4 --quantity dihedral --per edge -o '" + csv + "'");
+    CAPTURE(r.output);
+    REQUIRE(r.status == 0);
+    const std::string out = s.file("out.png");
+    r = run("render --shape saddle:4 --mode edge-regions --edge-data '" + csv + "' --colorbar --size 64x64 -o '" + out + "'");
+    CAPTURE(r.output);
+    CHECK(r.status == 0);
+    CHECK(contains(r.output, "edge data"));
+}
+
 TEST_CASE("render cli: CSV edge data with endpoints, and --average-to-vertices") {
     Scratch s;
     // A tetrahedron-free check on the smallest closed shape: icosphere:0 has 30 edges. Ask the

@@ -80,6 +80,12 @@ TEST_CASE("data files: one number per line, CSV with a header, comments and nan"
     const std::string csv = "edge,v0,v1,value\n0,0,1,0.5\n1,0,2,1.5\n2,2,1,2.5\n3,1,3,3.5\n4,2,3,4.5\n";
     const vis::ElementData edges = vis::parse_element_data(csv, "e.csv", vis::Element::edge, t);
     CHECK(edges.values == std::vector<float>{0.5f, 1.5f, 2.5f, 3.5f, 4.5f});
+    // An empty value is "not defined" there (a boundary edge's dihedral angle): no data.
+    const vis::ElementData holes = vis::parse_element_data("vertex,value\n0,1\n1,\n2,3\n3,\n", "h.csv",
+                                                           vis::Element::vertex, t);
+    CHECK(holes.values[0] == 1.0f);
+    CHECK(std::isnan(holes.values[1]));
+    CHECK(std::isnan(holes.values[3]));
     const vis::ElementData column = vis::parse_element_data("face,area,k\n0,1,7\n1,2,8\n", "f.csv",
                                                             vis::Element::face, t, "k");
     CHECK(column.values == std::vector<float>{7.0f, 8.0f});

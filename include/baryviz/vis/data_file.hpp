@@ -8,7 +8,8 @@
 //     one named "value", else the only column. A first column named after the element (vertex,
 //     edge, halfedge, corner, face) must count 0, 1, 2, ... in order; for edges, v0 and v1 columns
 //     must name the endpoints of that edge in the topology's numbering (either order).
-// Numbers are decimal (std::from_chars); "nan" is accepted and means "no data".
+// Numbers are decimal (std::from_chars); "nan", and in a CSV an empty value field (what
+// `baryviz curvature` writes where a value is not defined), mean "no data".
 //
 // Errors, all InputError with one line naming the file (and the line where there is one): the
 // file cannot be read; a malformed number; a missing column; an index or edge that does not match;
