@@ -16,6 +16,7 @@
 #include <iostream>
 #include <numbers>
 #include <ostream>
+#include <sstream>
 
 namespace baryviz::cli {
 
@@ -34,12 +35,12 @@ std::string num(double x) {
     return buffer;
 }
 
-void print_summary(const Summary& s, const char* what) {
-    std::cout << what << ": " << s.count << " values\n";
+void print_summary(std::ostream& out, const Summary& s, const char* what) {
+    out << what << ": " << s.count << " values\n";
     if (s.count == 0) return;
-    std::cout << "  min " << num(s.min) << "  max " << num(s.max) << "  mean " << num(s.mean) << "\n  percentiles:";
-    for (int i = 0; i < 9; ++i) std::cout << " p" << Summary::kPercentiles[i] << " " << num(s.percentile[i]);
-    std::cout << "\n";
+    out << "  min " << num(s.min) << "  max " << num(s.max) << "  mean " << num(s.mean) << "\n  percentiles:";
+    for (int i = 0; i < 9; ++i) out << " p" << Summary::kPercentiles[i] << " " << num(s.percentile[i]);
+    out << "\n";
 }
 
 }  // namespace
@@ -92,7 +93,10 @@ int run_curvature(int argc, char** argv) {
     const MeshTopology topology = build_topology(mesh);
     const Curvature c = compute_curvature(mesh, topology, options);
 
-    std::cout << "mesh: " << mesh.source << " (" << mesh.positions.size() << " vertices, " << mesh.triangles.size()
+    // The summary is printed only once the CSV is written, so that a failure (an unwritable -o)
+    // gives the one-line error alone.
+    std::ostringstream report;
+    report << "mesh: " << mesh.source << " (" << mesh.positions.size() << " vertices, " << mesh.triangles.size()
               << " faces, " << topology.edges.size() << " edges)\n";
     if (per == "vertex") {
         const std::vector<double>* values = nullptr;
@@ -102,14 +106,14 @@ int run_curvature(int argc, char** argv) {
         if (quantity == "k2") values = &c.k2;
         std::vector<std::uint8_t> interior(mesh.positions.size());
         for (std::size_t v = 0; v < interior.size(); ++v) interior[v] = c.vertex_valid[v] && !c.vertex_boundary[v];
-        std::cout << "quantity: " << quantity << (integrated ? " (integrated)" : " (pointwise)") << ", area "
+        report << "quantity: " << quantity << (integrated ? " (integrated)" : " (pointwise)") << ", area "
                   << to_string(options.area);
-        if (quantity != "gaussian") std::cout << ", mean curvature by " << to_string(options.mean_method);
-        std::cout << "\n";
-        std::cout << "invalid vertices: " << c.invalid_vertex_count
+        if (quantity != "gaussian") report << ", mean curvature by " << to_string(options.mean_method);
+        report << "\n";
+        report << "invalid vertices: " << c.invalid_vertex_count
                   << " (isolated, on degenerate faces, non-manifold or inconsistent edges, or without area)\n";
-        std::cout << "boundary vertices: " << topology.boundary_vertex_count << " (left out of the summary)\n";
-        print_summary(summarize(*values, interior), "interior vertices");
+        report << "boundary vertices: " << topology.boundary_vertex_count << " (left out of the summary)\n";
+        print_summary(report, summarize(*values, interior), "interior vertices");
         if (p.has("-o")) {
             write_file_atomically(p.get("-o"), [&](std::ostream& out) {
                 out << "vertex,value\n";
@@ -124,12 +128,12 @@ int run_curvature(int argc, char** argv) {
         }
     } else {
         const auto& values = quantity == "mean" ? c.edges.mean_curvature : c.edges.dihedral_angle;
-        std::cout << "quantity: " << (quantity == "mean" ? "H(E) = dihedral angle * |E| / 2 (integrated)"
+        report << "quantity: " << (quantity == "mean" ? "H(E) = dihedral angle * |E| / 2 (integrated)"
                                                          : "signed dihedral angle (radians, positive where convex)")
                   << "\n";
-        std::cout << "invalid edges: " << c.edges.invalid_count
+        report << "invalid edges: " << c.edges.invalid_count
                   << " (boundary, non-manifold, inconsistently oriented or on degenerate faces)\n";
-        print_summary(summarize(values, c.edges.valid), "valid edges");
+        print_summary(report, summarize(values, c.edges.valid), "valid edges");
         if (p.has("-o")) {
             write_file_atomically(p.get("-o"), [&](std::ostream& out) {
                 out << "edge,v0,v1,value\n";
@@ -143,10 +147,11 @@ int run_curvature(int argc, char** argv) {
     }
     if (quantity == "gaussian") {
         const double expected = 2.0 * std::numbers::pi * static_cast<double>(topology.euler_characteristic);
-        std::cout << "Gauss-Bonnet: total angle defect " << num(c.total_gaussian) << " vs 2*pi*chi = " << num(expected)
+        report << "Gauss-Bonnet: total angle defect " << num(c.total_gaussian) << " vs 2*pi*chi = " << num(expected)
                   << " (chi = " << topology.euler_characteristic << "), difference "
                   << num(c.total_gaussian - expected) << "\n";
     }
+    std::cout << report.str();
     if (p.has("-o")) std::cout << "wrote " << p.get("-o") << "\n";
     return 0;
 }
