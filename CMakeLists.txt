@@ -71,6 +71,30 @@ file(GLOB BARYVIZ_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(baryviz ${BARYVIZ_CLI_SOURCES})
 target_link_libraries(baryviz PRIVATE baryviz_vis)
 
+# --- The OpenGL backend (issue 5): optional -------------------------------------------------
+# BARYVIZ_OPENGL=AUTO (default) builds it when libepoxy (the GL and EGL function loader), EGL and
+# GLFW are found with pkg-config; ON requires them; OFF leaves it out. Everything else builds and
+# passes without it; the CLI's GL pieces are behind BARYVIZ_HAVE_OPENGL (set by baryviz_gl).
+set(BARYVIZ_OPENGL AUTO CACHE STRING "OpenGL backend: AUTO (when libepoxy, EGL and GLFW are found), ON or OFF")
+set_property(CACHE BARYVIZ_OPENGL PROPERTY STRINGS AUTO ON OFF)
+set(BARYVIZ_HAVE_OPENGL OFF)
+if(BARYVIZ_OPENGL STREQUAL "AUTO" OR BARYVIZ_OPENGL)
+  pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
+  pkg_check_modules(EGL IMPORTED_TARGET egl)
+  pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
+  if(EPOXY_FOUND AND EGL_FOUND AND GLFW_FOUND)
+    set(BARYVIZ_HAVE_OPENGL ON)
+  elseif(NOT BARYVIZ_OPENGL STREQUAL "AUTO")
+    message(FATAL_ERROR "BARYVIZ_OPENGL=${BARYVIZ_OPENGL} but libepoxy, EGL or GLFW was not found "
+                        "(Debian: libepoxy-dev libegl-dev libglfw3-dev; or BARYVIZ_WITH_GL=1 scripts/install-deps)")
+  endif()
+endif()
+message(STATUS "baryviz OpenGL backend: ${BARYVIZ_HAVE_OPENGL}")
+if(BARYVIZ_HAVE_OPENGL)
+  add_subdirectory(src/gl)
+  target_link_libraries(baryviz PRIVATE baryviz_gl)
+endif()
+
 # --- Tests ------------------------------------------------------------------------------------
 include(CTest)
 if(BUILD_TESTING)

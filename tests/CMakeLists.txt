@@ -34,3 +34,11 @@ baryviz_add_test_part(cli baryviz_vis)
 if(TARGET baryviz_tests_cli)
   add_dependencies(baryviz_tests_cli baryviz)
 endif()
+# The OpenGL backend (issue 5), only when it is built: rendered through EGL on Mesa's llvmpipe
+# and compared with the reference; each test skips with a message where no context can be made.
+if(BARYVIZ_HAVE_OPENGL)
+  baryviz_add_test_part(gl baryviz_gl)
+  if(TARGET baryviz_tests_gl)
+    add_dependencies(baryviz_tests_gl baryviz)
+  endif()
+endif()

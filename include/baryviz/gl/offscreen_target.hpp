@@ -1,0 +1,37 @@
+#pragma once
+// A framebuffer object to render into: RGBA8 colour and DEPTH_COMPONENT32F depth renderbuffers,
+// one sample, the same formats as the CPU reference's Framebuffer (pipeline/framebuffer.hpp).
+//
+// read_rgba8() reads it back with glReadPixels (GL's row 0 is the bottom) and flips the rows,
+// so the image has row 0 at the top: the PNG layout of Framebuffer::read_rgba8().
+// Needs a current OpenGL 3.3 context (context.hpp, or a window's).
+#include "baryviz/image/image.hpp"
+
+namespace baryviz::gl {
+
+class OffscreenTarget {
+public:
+    // Throws InputError for a side outside [1, GL_MAX_RENDERBUFFER_SIZE], std::runtime_error
+    // when the driver reports the framebuffer incomplete.
+    OffscreenTarget(int width, int height);
+    ~OffscreenTarget();
+    OffscreenTarget(const OffscreenTarget&) = delete;
+    OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    unsigned framebuffer() const { return framebuffer_; }
+
+    // Binds it as GL_FRAMEBUFFER and sets the viewport to the whole of it.
+    void bind() const;
+    ImageRGBA8 read_rgba8() const;
+
+private:
+    int width_, height_;
+    unsigned framebuffer_ = 0, colour_ = 0, depth_ = 0;
+};
+
+// glReadPixels of the whole of the framebuffer bound for reading, flipped to PNG layout.
+ImageRGBA8 read_bound_framebuffer(int width, int height);
+
+}  // namespace baryviz::gl

@@ -1,0 +1,178 @@
+// The OpenGL backend's draw (renderer.hpp): scene preparation, buffers, state, programs.
+#include "baryviz/gl/renderer.hpp"
+
+#include "baryviz/gl/mode_programs.hpp"
+#include "baryviz/gl/offscreen_target.hpp"
+#include "baryviz/util/error.hpp"
+#include "baryviz/vis/mode_inputs.hpp"
+
+#include <epoxy/gl.h>
+
+#include <cstddef>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace baryviz::gl {
+
+namespace {
+
+// The scene as vis::render prepares it: geometry built when missing, viewport = image.
+struct PreparedScene {
+    vis::Scene scene;
+    std::optional<vis::MeshGeometry> owned;
+
+    PreparedScene(const vis::Scene& s, const vis::RenderMode& mode) : scene(s) {
+        vis::validate_scene(scene, mode);
+        if (scene.geometry == nullptr) {
+            owned = vis::build_mesh_geometry(*scene.mesh);
+            scene.geometry = &*owned;
+        }
+        scene.state.viewport = {0, 0, scene.width, scene.height};
+        vis::validate_scene(scene, mode);  // now with the element counts
+    }
+};
+
+void apply_state(const vis::Scene& scene) {
+    const RenderState& s = scene.state;
+    glViewport(s.viewport.x, s.viewport.y, s.viewport.width, s.viewport.height);
+    glDisable(GL_BLEND);
+    glDisable(GL_DITHER);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_MULTISAMPLE);
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glDisable(GL_STENCIL_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
+    glFrontFace(GL_CCW);
+    if (s.cull == CullMode::none) {
+        glDisable(GL_CULL_FACE);
+    } else {
+        glEnable(GL_CULL_FACE);
+        glCullFace(s.cull == CullMode::back ? GL_BACK : GL_FRONT);
+    }
+    if (s.depth_test == DepthTest::off) {
+        glDisable(GL_DEPTH_TEST);  // as the reference: no test and no depth write
+    } else {
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(s.depth_test == DepthTest::less         ? GL_LESS
+                    : s.depth_test == DepthTest::less_equal ? GL_LEQUAL
+                                                            : GL_ALWAYS);
+    }
+    glDepthMask(s.depth_write ? GL_TRUE : GL_FALSE);
+}
+
+}  // namespace
+
+struct Renderer::State {
+    SourceOverrides overrides;
+    std::map<std::string, std::unique_ptr<Program>> programs;  // by mode program + colour map
+    GLuint vertex_array = 0, vertex_buffer = 0, index_buffer = 0, per_face_buffer = 0, per_face_texture = 0;
+
+    State() {
+        glGenVertexArrays(1, &vertex_array);
+        glGenBuffers(1, &vertex_buffer);
+        glGenBuffers(1, &index_buffer);
+        glGenBuffers(1, &per_face_buffer);
+        glGenTextures(1, &per_face_texture);
+        glBindVertexArray(vertex_array);
+        glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, index_buffer);
+        // vis::SurfaceVertex, as surface_vertex.glsl declares it.
+        const GLsizei stride = sizeof(vis::SurfaceVertex);
+        auto attribute = [&](GLuint location, GLint size, std::size_t offset) {
+            glEnableVertexAttribArray(location);
+            glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
+        };
+        attribute(0, 3, offsetof(vis::SurfaceVertex, position));
+        attribute(1, 3, offsetof(vis::SurfaceVertex, normal));
+        attribute(2, 1, offsetof(vis::SurfaceVertex, value));
+        attribute(3, 3, offsetof(vis::SurfaceVertex, colour));
+        glBindVertexArray(0);
+    }
+    ~State() {
+        for (auto& [key, program] : programs) program.reset();
+        glDeleteTextures(1, &per_face_texture);
+        glDeleteBuffers(1, &per_face_buffer);
+        glDeleteBuffers(1, &index_buffer);
+        glDeleteBuffers(1, &vertex_buffer);
+        glDeleteVertexArrays(1, &vertex_array);
+    }
+
+    const Program& program(const ModeProgram& mode, const vis::ColorMap& map) {
+        const std::string key = std::string(mode.mode) + "/" + std::string(map.name());
+        auto it = programs.find(key);
+        if (it == programs.end()) {
+            it = programs.emplace(key, std::make_unique<Program>(program_sources(mode, map), overrides)).first;
+        }
+        return *it->second;
+    }
+
+    void upload(const vis::ModeInputs& in, bool per_face) {
+        glBindVertexArray(vertex_array);
+        glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(in.vertices.size() * sizeof(vis::SurfaceVertex)),
+                     in.vertices.data(), GL_STREAM_DRAW);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(in.indices.size() * sizeof(std::uint32_t)),
+                     in.indices.data(), GL_STREAM_DRAW);
+        // RGBA32F (RGB32F buffer textures need GL 4.0); a single zero texel when unused, so the
+        // sampler always has a buffer.
+        std::vector<float> texels;
+        if (per_face && !in.per_face.empty()) {
+            texels.reserve(in.per_face.size() * 4);
+            for (const glm::vec3& v : in.per_face) texels.insert(texels.end(), {v.x, v.y, v.z, 0.0f});
+        } else {
+            texels.assign(4, 0.0f);
+        }
+        glBindBuffer(GL_TEXTURE_BUFFER, per_face_buffer);
+        glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(texels.size() * sizeof(float)), texels.data(),
+                     GL_STREAM_DRAW);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_BUFFER, per_face_texture);
+        glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, per_face_buffer);
+    }
+};
+
+Renderer::Renderer(SourceOverrides overrides) : state_(std::make_unique<State>()) {
+    state_->overrides = std::move(overrides);
+}
+
+Renderer::~Renderer() = default;
+
+void Renderer::draw(const vis::Scene& scene, const vis::RenderMode& mode, const vis::Camera& camera) {
+    const ModeProgram* mp = find_mode_program(mode.name);
+    if (mp == nullptr) throw InputError("--backend gl: mode " + std::string(mode.name) + " has no GLSL counterpart yet");
+    const PreparedScene prepared(scene, mode);
+    const vis::Scene& s = prepared.scene;
+    const vis::ModeInputs in = vis::prepare_mode_inputs(s, camera);
+
+    const Program& program = state_->program(*mp, *in.colouring.map);
+    state_->upload(in, mp->per_face);
+    apply_state(s);
+    glClearColor(s.background.r, s.background.g, s.background.b, s.background.a);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    program.use();
+    mp->set_uniforms(program, s, in);
+    program.set("has_per_face", mp->per_face && !in.per_face.empty());
+    program.set("per_face", 0);  // texture unit 0
+    glBindVertexArray(state_->vertex_array);
+    if (!in.indices.empty()) glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(in.indices.size()), GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+    const GLenum error = glGetError();
+    if (error != GL_NO_ERROR) {
+        throw std::runtime_error("OpenGL error " + std::to_string(error) + " drawing mode " + std::string(mode.name));
+    }
+}
+
+ImageRGBA8 Renderer::render(const vis::Scene& scene, const vis::RenderMode& mode, const vis::Camera& camera) {
+    const OffscreenTarget target(scene.width, scene.height);
+    target.bind();
+    draw(scene, mode, camera);
+    return target.read_rgba8();
+}
+
+}  // namespace baryviz::gl

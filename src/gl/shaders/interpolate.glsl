@@ -1,0 +1,23 @@
+// Mode `interpolate` (thesis 1.4) and `curvature-gouraud` (3.5): the varyings and the value
+// reconstruction of include/baryviz/vis/shaders/interpolate.hpp.
+#include "surface.glsl"
+
+// vis::InterpolateVaryings: world position and normal, known*value, known, and a colour.
+struct InterpolateVaryings {
+    vec3 world_position;
+    vec3 world_normal;
+    float known_value;  // value where known, else 0
+    float known;        // 1 where known, else 0
+    vec3 colour;        // the colour route's vertex colour, or the buffer's colour without data
+};
+
+// vis::InterpolateSource
+const int kSourceValue = 0;         // interpolate the value, map per fragment
+const int kSourceVertexColour = 1;  // map per vertex, interpolate the colours (listing 5's route)
+const int kSourceBufferColour = 2;  // no data: the vertex buffer's colours
+
+// The interpolated value at a fragment (NaN = no data).
+float interpolated_value(InterpolateVaryings v) {
+    if (!(v.known >= 0.5)) return kNaN;
+    return v.known_value / v.known;
+}
