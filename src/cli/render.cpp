@@ -1,6 +1,7 @@
 // `baryviz render`: one mesh or shape, one mode, one PNG, with the reference pipeline.
 #include "args.hpp"
 #include "commands.hpp"
+#include "gl_backend.hpp"
 #include "mesh_input.hpp"
 #include "scene_options.hpp"
 
@@ -8,6 +9,7 @@
 #include "baryviz/pipeline/fixed_point.hpp"
 #include "baryviz/mesh/topology.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/vis/frame_timer.hpp"
 #include "baryviz/vis/scene.hpp"
 #include "baryviz/vis/view_pose.hpp"
 
@@ -69,6 +71,9 @@ int run_render(int argc, char** argv) {
     p.option("--depth-test", "on|off", "depth test (less) and depth write", "on");
     p.option("--cull", "none|back|front", "face culling; front faces are counter-clockwise", "none");
     p.option("--background", "R,G,B[,A]", "clear colour, components in [0,1]", "0,0,0,1");
+    p.option("--backend", "cpu|gl", kBackendHelp, "cpu");
+    p.option("--repeat", "N", "then render the same frame N more times after one warm-up frame and print the median and "
+                              "minimum frame time (scene to pixels in memory, timed as bench/ times it)", "0");
     add_scene_options(p);
     if (!p.parse(argc, argv)) return 0;
 
@@ -111,11 +116,19 @@ int run_render(int argc, char** argv) {
     scene.geometry = &geometry;
     apply_scene_options(p, mode, geometry, scene);
     if (scene.colorbar && !scene.data) throw InputError("--colorbar needs data (mode " + std::string(mode.name) + " shows none)");
-    const ImageRGBA8 image = vis::render_image(scene, mode);
+    const ImageRGBA8 image = render_image_with_backend(p.get("--backend"), scene, mode);
     write_png(out, image);
     std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ", mode " << mode.name;
     if (scene.data) std::cout << ", " << vis::to_string(scene.data->element) << " data " << scene.data->name;
     std::cout << ", " << mesh.triangle_count() << " triangles)\n";
+    if (const int repeat = static_cast<int>(p.get_int("--repeat", 0, 1000000)); repeat > 0) {
+        vis::FrameFunction frame = [&] { return vis::render_image(scene, mode); };
+#ifdef BARYVIZ_HAVE_OPENGL
+        std::optional<gl::HeadlessRenderer> gl_renderer;  // one context for every frame, made in the warm-up frame
+        if (p.get("--backend") == "gl") frame = [&] { return (gl_renderer ? *gl_renderer : gl_renderer.emplace()).render_image(scene, mode); };
+#endif
+        std::cout << vis::format_frame_times(vis::time_frames(frame, repeat, 1)) << "\n";
+    }
     return 0;
 }
 

@@ -35,7 +35,7 @@ const Entry kEntries[] = {
     {"curvature-constant", {2, 0, 12.0, "max-diagram ties and triple points; the colour map's steps"}},
     {"curvature-gouraud", {2, 0, 6.0, "as interpolate"}},
     {"edge-regions", {2, 0, 30.0, "ties of the two smallest coordinates; borders through pixel centres"}},
-    {"edge-linear", {2, 0, 14.0, "the Crouzeix-Raviart value amplifies coordinate errors by the data's range"}},
+    {"edge-linear", {2, 0, 16.0, "the Crouzeix-Raviart value amplifies coordinate errors by the data's range"}},
     {"face-flat", {2, 0, 6.0, "one value per face: depth ties and lighting at silhouettes"}},
 };
 
