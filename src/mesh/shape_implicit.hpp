@@ -17,7 +17,9 @@
 //     its neighbours within its tangent plane, then is projected back), which evens out the thin
 //     triangles marching tetrahedra leaves near grid points; connectivity, hence topology, stays.
 //  4. flip_towards_valence_six: edge flips that regularize the connectivity (topology stays).
-// Every loop runs in a fixed order with Jacobi updates: bit-identical on every run.
+// Determinism: extraction and flips run sequentially in a fixed order (hash tables are only looked
+// up, never iterated); relaxation is a Jacobi update, parallel over vertices, each writing only its
+// own position. The result is bit-identical on every run and for every thread count.
 #include "baryviz/mesh/mesh.hpp"
 
 #include <array>
