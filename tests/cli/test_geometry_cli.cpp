@@ -140,6 +140,30 @@ TEST_CASE("info on built-in shapes: counts, boundary loops, Euler characteristic
     CHECK(word_after(cube.output, "surface area: ") == "24");
 }
 
+TEST_CASE("genus2 is a smooth closed genus-2 surface at every resolution tried") {
+    for (const std::string spec : {"genus2:1", "genus2:2", "genus2:5"}) {
+        CAPTURE(spec);
+        const Run r = run_baryviz("info --shape " + spec);
+        REQUIRE(r.status == 0);
+        CHECK(word_after(r.output, "genus: ") == "2");
+        CHECK(word_after(r.output, "euler characteristic: ") == "-2");
+        CHECK(word_after(r.output, "connected components: ") == "1");
+        CHECK(word_after(r.output, "inconsistently oriented edges: ") == "0");
+        CHECK(contains(r.output, "(normals point outwards)"));
+    }
+    // Smooth: the blended tori have K in [-5.8, 1.8] (R = 1, r = 0.4, blend 0.2); the old voxel
+    // slab's corners gave -38 to 458. The discrete K of the default mesh stays near that range.
+    const Run k = run_baryviz("curvature --shape genus2 --quantity gaussian");
+    REQUIRE(k.status == 0);
+    std::istringstream summary(value_after(k.output, "  min "));
+    double min = 0.0, max = 0.0;
+    std::string label;
+    summary >> min >> label >> max;
+    CHECK(label == "max");
+    CHECK(min > -10.0);
+    CHECK(max < 5.0);
+}
+
 TEST_CASE("info on small OBJ, OFF and PLY files written here") {
     ScratchDir dir("geometry-cli");
     // A tetrahedron (closed, genus 0) as OFF, wound outwards.
