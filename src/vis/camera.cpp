@@ -7,28 +7,39 @@
 
 namespace baryviz::vis {
 
-Camera fit_camera(const Mesh& mesh, int width, int height) {
+BoundingSphere bounding_sphere(const Mesh& mesh) {
     const BoundingBox box = bounding_box(mesh);
-    const glm::dvec3 centre = box.empty ? glm::dvec3(0.0) : 0.5 * (box.min + box.max);
+    BoundingSphere s;
+    s.centre = box.empty ? glm::dvec3(0.0) : 0.5 * (box.min + box.max);
     double radius = 0.0;
-    for (const glm::dvec3& p : mesh.positions) radius = std::max(radius, glm::length(p - centre));
-    if (!(radius > 0.0)) radius = 1.0;
+    for (const glm::dvec3& p : mesh.positions) radius = std::max(radius, glm::length(p - s.centre));
+    s.radius = radius > 0.0 ? radius : 1.0;
+    return s;
+}
 
-    const double sqrt2 = std::sqrt(2.0);
-    const double sin_half_fov = std::sqrt(2.0 - sqrt2) / 2.0;  // sin 22.5°
-    const double cot_half_fov = sqrt2 + 1.0;                    // 1 / tan 22.5°
-    const double distance = radius / sin_half_fov;
-    const double near = 0.9 * (distance - radius), far = 1.1 * (distance + radius);
-    const double aspect = static_cast<double>(width) / height;
+double fit_distance(double radius) {
+    const double sin_half_fov = std::sqrt(2.0 - std::sqrt(2.0)) / 2.0;  // sin 22.5°
+    return radius / sin_half_fov;
+}
 
+glm::dmat4 perspective_45(double aspect, double near, double far) {
+    const double cot_half_fov = std::sqrt(2.0) + 1.0;  // 1 / tan 22.5°
     glm::dmat4 projection(0.0);
     projection[0][0] = aspect >= 1.0 ? cot_half_fov / aspect : cot_half_fov;
     projection[1][1] = aspect >= 1.0 ? cot_half_fov : cot_half_fov * aspect;
     projection[2][2] = -(far + near) / (far - near);
     projection[2][3] = -1.0;
     projection[3][2] = -2.0 * far * near / (far - near);
+    return projection;
+}
 
-    const glm::dvec3 eye = centre + glm::dvec3(0.0, 0.0, distance);
+Camera fit_camera(const Mesh& mesh, int width, int height) {
+    const BoundingSphere sphere = bounding_sphere(mesh);
+    const double distance = fit_distance(sphere.radius);
+    const double near = 0.9 * (distance - sphere.radius), far = 1.1 * (distance + sphere.radius);
+    const glm::dmat4 projection = perspective_45(static_cast<double>(width) / height, near, far);
+
+    const glm::dvec3 eye = sphere.centre + glm::dvec3(0.0, 0.0, distance);
     glm::dmat4 view(1.0);
     view[3] = glm::dvec4(-eye, 1.0);
 

@@ -27,6 +27,17 @@ struct Camera {
 };
 
 Camera fit_camera(const Mesh& mesh, int width, int height);
+
+// The pieces of fit_camera, for cameras that move (the OpenGL viewer's orbit camera).
+struct BoundingSphere {
+    glm::dvec3 centre{0.0};  // the bounding box's centre
+    double radius = 1.0;     // largest distance of a vertex from it (1 for an empty mesh)
+};
+BoundingSphere bounding_sphere(const Mesh& mesh);
+// Distance from the centre at which a sphere of `radius` touches the 45° frustum.
+double fit_distance(double radius);
+// OpenGL's perspective projection with a 45° field of view on the image's shorter side.
+glm::dmat4 perspective_45(double aspect, double near, double far);
 Camera window_camera(int width, int height);
 
 }  // namespace baryviz::vis
