@@ -9,6 +9,11 @@
 //
 // The default rig is a key light up-left of the eye and a weaker fill light down-right, white,
 // with a little ambient light; the default material is a light grey with a white highlight.
+//
+// Colour space: lighting multiplies the colours as they are stored, sRGB-encoded display values
+// (colormap.hpp), exactly as the thesis's GLSL does; decoding to linear light first would need
+// pow(), which this reference path avoids. A lit data colour is therefore a darker shade of the
+// map colour in encoded space, never a hue that is not on the map's line towards black.
 #include "baryviz/vis/camera.hpp"
 
 #include <vector>
