@@ -31,9 +31,12 @@ baryviz_add_test_part(geometry baryviz_mesh)
 baryviz_add_test_part(vis baryviz_vis)
 # Tests that run the `baryviz` executable end to end (exit codes, error messages, files written).
 baryviz_add_test_part(cli baryviz_vis)
-if(TARGET baryviz_tests_cli)
-  add_dependencies(baryviz_tests_cli baryviz)
-endif()
+# Both run the executable (the reference-image check re-runs each manifest command).
+foreach(part vis cli)
+  if(TARGET baryviz_tests_${part})
+    add_dependencies(baryviz_tests_${part} baryviz)
+  endif()
+endforeach()
 # The OpenGL backend (issue 5), only when it is built: rendered through EGL on Mesa's llvmpipe
 # and compared with the reference; each test skips with a message where no context can be made.
 if(BARYVIZ_HAVE_OPENGL)
