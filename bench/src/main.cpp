@@ -30,6 +30,7 @@
 #include "baryviz/vis/mode_inputs.hpp"
 
 #include <malloc.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -82,6 +83,18 @@ double median_of(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const std::size_t n = v.size();
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double sum_of(const std::vector<double>& v) {
+    double s = 0.0;
+    for (const double x : v) s += x;
+    return s;
+}
+
+double process_cpu_seconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 // The part of a frame that both backends share: vis::prepare_mode_inputs (scene -> vertex and
@@ -138,7 +151,15 @@ int run(const Options& o) {
     const MemorySample baseline = memory_now();
 
     std::unique_ptr<FrameSource> source = make_frame_source(backend, *prepared);
-    const vis::FrameFunction frame = [&] { return source->frame(); };
+    // CPU time of the whole process (every thread, the driver's too) inside the frame calls:
+    // divided by the frames' wall time, the cores a frame kept busy on average.
+    double frame_cpu_s = 0.0;
+    const vis::FrameFunction frame = [&] {
+        const double c0 = process_cpu_seconds();
+        ImageRGBA8 image = source->frame();
+        frame_cpu_s += process_cpu_seconds() - c0;
+        return image;
+    };
     int frames = 0, warmups = warmup, timed_warmup = warmup;
     if (frames_text == "auto") {  // the warm-up, then one frame to size the run: both untimed
         const vis::FrameTimes estimate = vis::time_frames(frame, 1, warmup);
@@ -148,6 +169,8 @@ int run(const Options& o) {
     } else {
         frames = to_int("--frames", frames_text, 1, 100000);
     }
+    for (; timed_warmup > 0; --timed_warmup) (void)frame();
+    frame_cpu_s = 0.0;  // count the timed frames only
     std::string first_hash;
     int mismatches = 0;
     ImageRGBA8 last;
@@ -201,6 +224,7 @@ int run(const Options& o) {
         .add("triangles_per_s", static_cast<double>(nt) / median_s)
         .add("pixels_per_s", static_cast<double>(pixels) / median_s)
         .add("mode_inputs_ms", inputs)
+        .add("cpu_cores_used", frame_cpu_s * 1000.0 / sum_of(times.milliseconds))
         .add("hash", first_hash)
         .add("expected_hash", expect)
         .add("hash_mismatches", mismatches)
