@@ -9,11 +9,12 @@ mean curvature); medians, triangles per second, and the peak resident memory (ge
 main figures run on one thread (OMP_NUM_THREADS=1); for the PLY files topology and curvature are
 timed again with every OpenMP thread.
 
-The benchmark program is taken from the build folder (target baryviz_bench_geometry, built when
-the top CMakeLists.txt has `include(bench/geometry_scaling.cmake)`), or else compiled here from
-bench/geometry_scaling.cpp against that build's libbaryviz_mesh.a and libbaryviz_util.a.
+The benchmark program is --program, or the target baryviz_bench_geometry in (or next to) the build
+folder (bench/geometry_scaling.cmake defines it; with `cmake -S bench -B build-bench` the main
+project lies in build-bench/baryviz, so pass --build build-bench/baryviz), or else it is compiled
+here from bench/geometry_scaling.cpp against that build's libbaryviz_mesh.a and libbaryviz_util.a.
 
-usage: bench/geometry_scaling.py [--build DIR] [--levels 4,5,6,7,8,9] [--repeat N]
+usage: bench/geometry_scaling.py [--build DIR] [--program EXE] [--levels 4,5,6,7,8,9] [--repeat N]
                                  [--markdown OUT.md] [--keep DIR]
 """
 import argparse
@@ -36,10 +37,13 @@ def run(command, env=None):
     return result.stdout
 
 
-def bench_program(build, scratch):
-    built = os.path.join(build, "baryviz_bench_geometry")
-    if os.access(built, os.X_OK):
-        return built
+def bench_program(build, scratch, given):
+    if given:
+        return given
+    for built in (os.path.join(build, "baryviz_bench_geometry"),
+                  os.path.join(os.path.dirname(os.path.abspath(build)), "baryviz_bench_geometry")):
+        if os.access(built, os.X_OK):
+            return built
     libs = [os.path.join(build, "libbaryviz_mesh.a"), os.path.join(build, "libbaryviz_util.a")]
     for lib in libs:
         if not os.path.exists(lib):
@@ -78,6 +82,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--build", default=os.path.join(REPO, "build"), help="CMake build folder with baryviz")
     parser.add_argument("--levels", default="4,5,6,7,8,9", help="icosphere levels (20*4^level triangles)")
+    parser.add_argument("--program", help="the baryviz_bench_geometry executable (default: found in or next to "
+                        "the build folder, else compiled here)")
     parser.add_argument("--repeat", type=int, default=0,
                         help="timed runs per measurement (default 7, 3 from level 8 on)")
     parser.add_argument("--markdown", help="also write the table to this file")
@@ -93,7 +99,7 @@ def main():
     load_before = load_average()
     rows = []
     try:
-        program = bench_program(args.build, scratch)
+        program = bench_program(args.build, scratch, args.program)
         for level in (int(x) for x in args.levels.split(",")):
             repeat = args.repeat or (7 if level < 8 else 3)
             for ext in ("ply", "obj"):
