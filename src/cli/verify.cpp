@@ -143,10 +143,35 @@ int run_verify(int argc, char** argv) {
     base.mesh = &mesh;
     base.geometry = &geometry;
 
+    // Every mode's scene first, so that bad input is reported before anything is printed.
+    std::vector<Row> rows;
+    std::vector<vis::Scene> scenes;
+    for (const vis::RenderMode* mode : modes) {
+        Row row;
+        row.mode = std::string(mode->name);
+        row.tolerance = gl::default_tolerance(mode->name);
+        if (threshold) row.tolerance.threshold = *threshold;
+        if (position) row.tolerance.position_tolerance = *position;
+        if (outliers) row.tolerance.outliers_per_100px = *outliers;
+        vis::Scene scene = base;
+        try {
+            apply_scene_options(p, *mode, geometry, scene);
+            if (mode->data == vis::DataUse::none && modes.size() > 1) scene.data.reset();
+            vis::validate_scene(scene, *mode);
+            if (gl::find_mode_program(mode->name) == nullptr) throw InputError("no GLSL counterpart yet");
+        } catch (const InputError& e) {
+            if (modes.size() == 1) throw;
+            row.skipped = e.what();
+        }
+        rows.push_back(row);
+        scenes.push_back(scene);
+    }
+
     gl::HeadlessRenderer renderer(gl::egl_platform_from_environment(), overrides);
     const gl::GlInfo& info = renderer.info();
     if (info.subpixel_bits >= kMinSubpixelBits && info.subpixel_bits <= kMaxSubpixelBits) {
         base.state.subpixel_bits = info.subpixel_bits;
+        for (vis::Scene& s : scenes) s.state.subpixel_bits = info.subpixel_bits;
     }
     std::cout << "renderer: " << info.renderer << " | OpenGL " << info.version << " | " << info.platform << "\n";
     std::cout << "scene: " << mesh.source << " (" << mesh.triangle_count() << " triangles), " << base.width << "x"
@@ -157,27 +182,15 @@ int run_verify(int argc, char** argv) {
                  "                      (any)           diff         (> T) / allowed  (dB)\n";
 
     int outside = 0, compared = 0;
-    for (const vis::RenderMode* mode : modes) {
-        Row row;
-        row.mode = std::string(mode->name);
-        row.tolerance = gl::default_tolerance(mode->name);
-        if (threshold) row.tolerance.threshold = *threshold;
-        if (position) row.tolerance.position_tolerance = *position;
-        if (outliers) row.tolerance.outliers_per_100px = *outliers;
-        vis::Scene scene = base;
-        ImageRGBA8 reference, image;
-        try {
-            apply_scene_options(p, *mode, geometry, scene);
-            if (mode->data == vis::DataUse::none && modes.size() > 1) scene.data.reset();
-            if (gl::find_mode_program(mode->name) == nullptr) throw InputError("no GLSL counterpart yet");
-            reference = vis::render_image(scene, *mode);
-        } catch (const InputError& e) {
-            if (modes.size() == 1) throw;
-            row.skipped = e.what();
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        Row& row = rows[i];
+        if (!row.skipped.empty()) {
             print_row(std::cout, row);
             continue;
         }
-        image = renderer.render_image(scene, *mode);
+        const vis::RenderMode& mode = *modes[i];
+        const ImageRGBA8 reference = vis::render_image(scenes[i], mode);
+        const ImageRGBA8 image = renderer.render_image(scenes[i], mode);
         row.verdict = gl::judge(reference, image, row.tolerance);
         ++compared;
         if (!row.verdict->within()) ++outside;
