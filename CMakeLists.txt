@@ -73,8 +73,9 @@ target_link_libraries(baryviz PRIVATE baryviz_vis)
 
 # --- The OpenGL backend (issue 5): optional -------------------------------------------------
 # BARYVIZ_OPENGL=AUTO (default) builds it when libepoxy (the GL and EGL function loader), EGL and
-# GLFW are found with pkg-config; ON requires them; OFF leaves it out. Everything else builds and
-# passes without it; the CLI's GL pieces are behind BARYVIZ_HAVE_OPENGL (set by baryviz_gl).
+# GLFW are found with pkg-config; ON requires them (so does AUTO when the environment has
+# BARYVIZ_REQUIRE_GL=1, as .ci/run sets); OFF leaves it out. Everything else builds and passes
+# without it; the CLI's GL pieces are behind BARYVIZ_HAVE_OPENGL (set by baryviz_gl).
 set(BARYVIZ_OPENGL AUTO CACHE STRING "OpenGL backend: AUTO (when libepoxy, EGL and GLFW are found), ON or OFF")
 set_property(CACHE BARYVIZ_OPENGL PROPERTY STRINGS AUTO ON OFF)
 set(BARYVIZ_HAVE_OPENGL OFF)
@@ -84,7 +85,7 @@ if(BARYVIZ_OPENGL STREQUAL "AUTO" OR BARYVIZ_OPENGL)
   pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
   if(EPOXY_FOUND AND EGL_FOUND AND GLFW_FOUND)
     set(BARYVIZ_HAVE_OPENGL ON)
-  elseif(NOT BARYVIZ_OPENGL STREQUAL "AUTO")
+  elseif(NOT BARYVIZ_OPENGL STREQUAL "AUTO" OR "$ENV{BARYVIZ_REQUIRE_GL}" STREQUAL "1")  # CI: .ci/run
     message(FATAL_ERROR "BARYVIZ_OPENGL=${BARYVIZ_OPENGL} but libepoxy, EGL or GLFW was not found "
                         "(Debian: libepoxy-dev libegl-dev libglfw3-dev; or BARYVIZ_WITH_GL=1 scripts/install-deps)")
   endif()
