@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace baryviz {
@@ -23,6 +24,9 @@ struct ForwardReference {
 // What the check learnt, so that tinyobjloader's output can be matched back to lines.
 struct ObjScan {
     std::size_t face_lines = 0;
+    // The `v` lines' coordinates, parsed correctly rounded (std::from_chars): tinyobjloader's own
+    // number parser can be an ulp off, which would break exact round trips of double data.
+    std::vector<glm::dvec3> positions;
 };
 
 [[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& what) {
@@ -79,6 +83,10 @@ ObjScan check_obj(const std::string& path, std::string_view text) {
         if (keyword.empty() || keyword.front() == '#') continue;
         if (keyword == "v") {
             check_numbers(path, number, rest, 3, "vertex");
+            std::string_view coordinates = rest;
+            glm::dvec3 p;
+            for (int k = 0; k < 3; ++k) p[k] = *text_scan::parse_double(next_token(coordinates));
+            scan.positions.push_back(p);
             ++nv;
         } else if (keyword == "vn") {
             check_numbers(path, number, rest, 3, "normal");
@@ -136,7 +144,7 @@ ObjScan check_obj(const std::string& path, std::string_view text) {
 
 Mesh load_obj(const std::string& path) {
     const std::string text = text_scan::read_file(path);
-    const ObjScan scan = check_obj(path, text);
+    ObjScan scan = check_obj(path, text);
 
     tinyobj::ObjReaderConfig config;
     config.triangulate = false;  // we fan-triangulate ourselves to keep one polygon per `f` line
@@ -150,10 +158,11 @@ Mesh load_obj(const std::string& path) {
 
     Mesh mesh;
     mesh.source = path;
-    mesh.positions.resize(attrib.vertices.size() / 3);
-    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
-        mesh.positions[v] = {attrib.vertices[3 * v], attrib.vertices[3 * v + 1], attrib.vertices[3 * v + 2]};
+    if (attrib.vertices.size() != 3 * scan.positions.size()) {
+        throw InputError(path + ": tinyobjloader read " + std::to_string(attrib.vertices.size() / 3) +
+                         " vertices where the file has " + std::to_string(scan.positions.size()));
     }
+    mesh.positions = std::move(scan.positions);
 
     std::size_t polygons = 0;
     bool all_normals = true, all_uvs = true;

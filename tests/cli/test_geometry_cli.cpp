@@ -320,16 +320,8 @@ TEST_CASE("convert writes PLY, OBJ and OFF that read back to the very same mesh"
         const Run again = run_baryviz("curvature " + quote(mesh) + " --quantity mean --method cotan -o " +
                                       quote(dir.file("again.csv")));
         REQUIRE(again.status == 0);
-        if (ext != "obj") {
-            CHECK(read_lines(dir.file("again.csv")) == expected);  // bit-exact coordinates
-        } else {
-            // convert writes the shortest decimal that reads back to the same double, but the OBJ
-            // reader's number parser (tinyobjloader's) is not correctly rounded: coordinates may
-            // come back 1 ulp off, so the curvature agrees to rounding, not bit for bit.
-            const auto a = vertex_values(dir.file("ref.csv")), b = vertex_values(dir.file("again.csv"));
-            REQUIRE(a.size() == b.size());
-            for (std::size_t v = 0; v < a.size(); ++v) CHECK(b[v] == doctest::Approx(a[v]).epsilon(1e-9));
-        }
+        // Every format reads back the shortest decimal convert wrote to the very same double.
+        CHECK(read_lines(dir.file("again.csv")) == expected);
     }
     // --flip: the signed volume changes sign.
     REQUIRE(run_baryviz("convert --shape icosphere:1 --flip -o " + quote(dir.file("flipped.ply"))).status == 0);
