@@ -68,6 +68,24 @@ void print_row(std::ostream& out, const Row& row) {
     out << line;
 }
 
+// Where a mode outside tolerance differs: the box of the differences and the first few pixels.
+void print_where(std::ostream& out, const CompareResult& c) {
+    char line[256];
+    if (c.difference_box) {
+        const PixelBox& b = *c.difference_box;
+        std::snprintf(line, sizeof line, "    differences in x %d..%d, rows %d..%d from the top; first:", b.x_min, b.x_max,
+                      b.row_min, b.row_max);
+        out << line;
+    }
+    for (std::size_t i = 0; i < c.first_differing_pixels.size() && i < 3; ++i) {
+        const DifferingPixel& d = c.first_differing_pixels[i];
+        std::snprintf(line, sizeof line, " (%d,%d) reference %d,%d,%d gl %d,%d,%d;", d.x, d.row, d.a[0], d.a[1], d.a[2],
+                      d.b[0], d.b[1], d.b[2]);
+        out << line;
+    }
+    out << " (-o DIR writes the heatmap)\n";
+}
+
 std::vector<const vis::RenderMode*> selected_modes(const ArgParser& p) {
     if (p.has("--all-modes") && p.has("--mode")) throw InputError("give --mode M or --all-modes, not both");
     std::vector<const vis::RenderMode*> modes;
@@ -195,6 +213,7 @@ int run_verify(int argc, char** argv) {
         ++compared;
         if (!row.verdict->within()) ++outside;
         print_row(std::cout, row);
+        if (!row.verdict->within()) print_where(std::cout, row.verdict->comparison);
         if (!out_dir.empty()) {
             const std::string stem = (std::filesystem::path(out_dir) / row.mode).string();
             write_png(stem + "-reference.png", reference);

@@ -212,6 +212,7 @@ private:
             display_ = Display::live;
             return;
         }
+        if (!target_) return;  // nothing drawn yet
         const ImageRGBA8 gl_image = target_->read_rgba8();
         reference_ = reference_image(scene_, mode(), camera());
         const gl::Tolerance tolerance = gl::default_tolerance(mode().name);

@@ -100,6 +100,11 @@ struct Window::Glfw {
             e.kind = InputEvent::Kind::resize;
             of(w).pending.push_back(e);
         });
+        glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) {  // exposed: draw again
+            InputEvent e;
+            e.kind = InputEvent::Kind::resize;
+            of(w).pending.push_back(e);
+        });
     }
 
     // Blits the colour of `read_framebuffer` (width × height) into the back buffer.

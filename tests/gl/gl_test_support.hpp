@@ -73,11 +73,12 @@ inline gl::HeadlessRenderer* llvmpipe() {
 struct ShapeScene {
     Mesh mesh;
     vis::MeshGeometry geometry;
+    vis::Scene defaults;  // made once (copying it is cheaper than building the default lighting)
     explicit ShapeScene(const std::string& spec) : mesh(make_shape(spec)), geometry(vis::build_mesh_geometry(mesh)) {}
 
     // The default scene of `mode` at width × height: its default data, everything else default.
     vis::Scene scene(const vis::RenderMode& mode, int width, int height) const {
-        vis::Scene s;
+        vis::Scene s = defaults;
         s.mesh = &mesh;
         s.geometry = &geometry;
         s.width = width;

@@ -40,7 +40,10 @@ TEST_CASE("verify --all-modes: the renderer, one row per mode, images, exit 0") 
     CHECK(contains(r.output, "GL_SUBPIXEL_BITS 8"));
     for (const vis::RenderMode& mode : vis::render_modes()) {
         CAPTURE(mode.name);
-        CHECK(contains(r.output, "\n" + std::string(mode.name) + " "));
+        std::string row = "\n";  // the row starts a line with the mode's name
+        row += mode.name;
+        row += ' ';
+        CHECK(contains(r.output, row));
         for (const char* kind : {"-reference.png", "-gl.png", "-heatmap.png"}) {
             const ImageRGBA8 image = read_png(dir.file("out/" + std::string(mode.name) + kind));
             CHECK(image.width == 128);
@@ -65,6 +68,7 @@ TEST_CASE("verify with a wrong shader from --glsl-dir: exit 1, the mode marked, 
     CHECK(r.status == 1);
     CHECK(contains(r.output, "OUTSIDE tolerance"));
     CHECK(contains(r.output, "result: 0 of 1 modes within tolerance"));
+    CHECK(contains(r.output, "differences in x "));  // where, without opening the heatmap
     const ImageRGBA8 heatmap = read_png(dir.file("out/barycentric-heatmap.png"));
     std::size_t red = 0;
     for (std::size_t i = 0; i < heatmap.pixels.size(); i += 4) red += heatmap.pixels[i] == 255 && heatmap.pixels[i + 1] == 0;

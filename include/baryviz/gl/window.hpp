@@ -28,6 +28,7 @@ struct InputEvent {
     int button = 0;         // drag: 0 left, 1 right, 2 middle
     double dx = 0, dy = 0;  // drag: pixels moved (y downwards); scroll: wheel steps (dy > 0 away)
 };
+// Kind::resize also stands for "exposed": the window's contents must be drawn again.
 
 class Window {
 public:
