@@ -1,4 +1,5 @@
 #include "baryviz/pipeline/framebuffer.hpp"
+#include "baryviz/pipeline/threads.hpp"
 
 #include "baryviz/util/error.hpp"
 
@@ -9,6 +10,7 @@
 #include <string>
 
 namespace baryviz {
+
 
 Framebuffer::Framebuffer(int width, int height, ColorFormat format)
     : width_(width), height_(height), format_(format) {
@@ -26,12 +28,12 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat format)
     depth_.assign(n, 1.0f);
 }
 
-void Framebuffer::clear(const glm::vec4& color, float depth) {
+void Framebuffer::clear(const glm::vec4& color, float depth, int threads) {
     const std::uint8_t c[4] = {unorm8_from_float(color.r), unorm8_from_float(color.g), unorm8_from_float(color.b),
                                unorm8_from_float(color.a)};
     const int rows = height_;
     // Rows in parallel: each row is written by one thread, so the result cannot depend on them.
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(resolve_thread_count(threads))
     for (int y = 0; y < rows; ++y) {
         const std::size_t begin = index(0, y), end = begin + static_cast<std::size_t>(width_);
         if (format_ == ColorFormat::rgba8) {
@@ -51,18 +53,18 @@ glm::vec4 Framebuffer::color(int x, int y) const {
     return glm::vec4(p[0], p[1], p[2], p[3]) / 255.0f;
 }
 
-ImageRGBA8 Framebuffer::read_rgba8() const {
+ImageRGBA8 Framebuffer::read_rgba8(int threads) const {
     ImageRGBA8 image(width_, height_);
-    read_rgba8(image);
+    read_rgba8(image, threads);
     return image;
 }
 
-void Framebuffer::read_rgba8(ImageRGBA8& image) const {
+void Framebuffer::read_rgba8(ImageRGBA8& image, int threads) const {
     if (image.width != width_ || image.height != height_) {
         throw std::invalid_argument("Framebuffer::read_rgba8: image size differs from the framebuffer's");
     }
     const int rows = height_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) num_threads(resolve_thread_count(threads))
     for (int y = 0; y < rows; ++y) {
         std::uint8_t* out = image.at(0, height_ - 1 - y);  // flip: PNG row 0 is the top
         if (format_ == ColorFormat::rgba8) {

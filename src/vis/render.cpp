@@ -124,7 +124,7 @@ Framebuffer render(const Scene& scene, const RenderMode& mode) {
     prepare(p, scene);
     validate_scene(p.scene, mode);  // now with the element counts
     Framebuffer fb(scene.width, scene.height);
-    fb.clear(scene.background, 1.0f);
+    fb.clear(scene.background, 1.0f, scene.state.threads);
     mode.draw(p.scene, scene_camera(p.scene), fb);
     return fb;
 }
@@ -134,7 +134,7 @@ ImageRGBA8 render_image(const Scene& scene, const RenderMode& mode) {
     PreparedScene p;
     prepare(p, scene);
     const Framebuffer fb = render(p.scene, mode);
-    ImageRGBA8 image = fb.read_rgba8();
+    ImageRGBA8 image = fb.read_rgba8(scene.state.threads);
     if (!scene.colorbar || !scene.data) return image;
     const ElementData shown = displayed_data(p.scene, *p.scene.geometry);
     const DataColouring colouring = data_colouring(p.scene, shown);

@@ -29,6 +29,7 @@
 #include "baryviz/pipeline/render_state.hpp"
 #include "baryviz/pipeline/setup.hpp"
 #include "baryviz/pipeline/shader.hpp"
+#include "baryviz/pipeline/threads.hpp"
 #include "baryviz/util/error.hpp"
 
 #include <algorithm>
@@ -39,9 +40,6 @@
 #include <string>
 #include <vector>
 
-#ifdef BARYVIZ_HAVE_OPENMP
-#include <omp.h>
-#endif
 
 namespace baryviz {
 
@@ -316,15 +314,6 @@ void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, Framebu
     }
 }
 
-inline int resolve_thread_count(int requested) {
-#ifdef BARYVIZ_HAVE_OPENMP
-    return requested > 0 ? requested : omp_get_max_threads();
-#else
-    (void)requested;
-    return 1;
-#endif
-}
-
 void validate_render_state(const RenderState& state, const Framebuffer& fb);  // throws InputError
 
 }  // namespace detail
@@ -350,7 +339,7 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
                              " is out of range (" + std::to_string(vertices.size()) + " vertices)");
         }
     }
-    const int threads = detail::resolve_thread_count(state.threads);
+    const int threads = resolve_thread_count(state.threads);
 
     detail::TileGrid grid;
     grid.tile_size = state.tile_size;

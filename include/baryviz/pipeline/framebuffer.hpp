@@ -38,7 +38,9 @@ public:
     int height() const { return height_; }
     ColorFormat format() const { return format_; }
 
-    void clear(const glm::vec4& color, float depth = 1.0f);
+    // `threads`: OpenMP threads for the row loops, 0 = as many as OpenMP offers. Each row is
+    // written by one thread, so the result never depends on it.
+    void clear(const glm::vec4& color, float depth = 1.0f, int threads = 0);
 
     float depth(int x, int y) const { return depth_[index(x, y)]; }
     void set_depth(int x, int y, float d) { depth_[index(x, y)] = d; }
@@ -57,8 +59,8 @@ public:
     }
     glm::vec4 color(int x, int y) const;  // the stored value (RGBA8 as value / 255)
 
-    ImageRGBA8 read_rgba8() const;            // PNG layout: row 0 at the top
-    void read_rgba8(ImageRGBA8& into) const;  // the same into an image of this size (no allocation)
+    ImageRGBA8 read_rgba8(int threads = 0) const;            // PNG layout: row 0 at the top
+    void read_rgba8(ImageRGBA8& into, int threads = 0) const;  // into an image of this size (no allocation)
     std::vector<glm::vec4> read_float() const;  // PNG layout; raw values of an RGBA32F target
 
 private:
