@@ -65,6 +65,25 @@ inline gl::HeadlessRenderer* llvmpipe() {
     return renderer;
 }
 
+// llvmpipe's viewport transform is one fused multiply-add only on a CPU with FMA (x86-64 from
+// Haswell on); the reference always fuses (pipeline/fixed_point.hpp). Bit-identical coverage is
+// expected only there.
+inline bool llvmpipe_fuses_viewport_transform() {
+#if defined(__x86_64__) || defined(__i386__)
+    if (std::getenv("GALLIUM_OVERRIDE_CPU_CAPS") != nullptr) return false;
+    return __builtin_cpu_supports("fma");
+#else
+    return true;
+#endif
+}
+
+#define BARYVIZ_REQUIRE_FMA()                                                                        \
+    if (!::baryviz::test::llvmpipe_fuses_viewport_transform()) {                                     \
+        MESSAGE("skipped: this CPU has no FMA, so llvmpipe's viewport transform rounds twice and "   \
+                "coverage may differ by a sub-pixel step from the reference's");                     \
+        return;                                                                                      \
+    }
+
 #define BARYVIZ_REQUIRE_LLVMPIPE(name)                     \
     gl::HeadlessRenderer* name = ::baryviz::test::llvmpipe(); \
     if (name == nullptr) return

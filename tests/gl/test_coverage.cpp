@@ -91,6 +91,7 @@ ImageRGBA8 top_left_rule_ids(const Mesh& mesh, int size) {
 
 TEST_CASE("primitive-id coverage is identical for every built-in shape with the depth test off") {
     BARYVIZ_REQUIRE_LLVMPIPE(renderer);
+    BARYVIZ_REQUIRE_FMA();
     for (const ShapeInfo& info : shape_catalog()) {
         const test::ShapeScene shape(info.name);
         for (int size : {97, 128, 256}) {
@@ -127,6 +128,7 @@ TEST_CASE("with the depth test on, only depth ties at silhouettes show another t
 
 TEST_CASE("edges through pixel centres: the fill rule is the GPU's, and a top-left rule is caught") {
     BARYVIZ_REQUIRE_LLVMPIPE(renderer);
+    BARYVIZ_REQUIRE_FMA();
     const int size = 64;
     const Mesh grid = centre_grid(7, 9);
     const vis::Scene s = window_scene(grid, size);
@@ -152,6 +154,7 @@ TEST_CASE("edges through pixel centres: the fill rule is the GPU's, and a top-le
 
 TEST_CASE("random triangles on the sub-pixel grid inside the viewport: identical coverage") {
     BARYVIZ_REQUIRE_LLVMPIPE(renderer);
+    BARYVIZ_REQUIRE_FMA();
     std::mt19937 rng(20240501);
     for (int round = 0; round < 6; ++round) {
         const int size = 128;

@@ -70,14 +70,20 @@ TEST_CASE("baryviz view under Xvfb: the screenshot is the reference's image of t
     }
     test::ScratchDir dir("gl-view");
     struct Case {
-        const char* args;   // of `baryviz view`
-        const char* mode;   // the mode shown when the screenshot is taken
+        const char* args;      // of `baryviz view`
+        const char* mode;      // what the window shows when the screenshot is taken
         bool wireframe;
+        const char* data;      // "" = the mode's default
+        const char* colormap;  // "" = automatic
     };
     const Case cases[] = {
-        {"--shape icosphere --mode phong --size 128x128 --frames 3", "phong", false},
-        {"--shape torus --view tilted --mode max-diagram --size 160x120 --keys w", "max-diagram", true},
-        {"--shape bumpy-sphere --mode interpolate --size 120x140 --keys mm", "gouraud", false},  // interpolate -> flat -> gouraud
+        {"--shape icosphere --mode phong --size 128x128 --frames 3", "phong", false, "", ""},
+        {"--shape torus --view tilted --mode max-diagram --size 160x120 --keys w", "max-diagram", true, "", ""},
+        // interpolate -> flat -> gouraud
+        {"--shape bumpy-sphere --mode interpolate --size 120x140 --keys mm", "gouraud", false, "", ""},
+        // the next quantity (gaussian -> mean) and the next colour map (automatic -> thesis)
+        {"--shape torus --view tilted --mode curvature-gouraud --size 150x150 --keys dc", "curvature-gouraud", false, "mean",
+         "thesis"},
     };
     int k = 0;
     for (const Case& c : cases) {
@@ -112,6 +118,8 @@ TEST_CASE("baryviz view under Xvfb: the screenshot is the reference's image of t
         s.height = screenshot.height;
         s.wireframe = c.wireframe;
         if (!mode.default_data.empty()) s.data = vis::builtin_data(geometry, mode.default_data);
+        if (*c.data) s.data = vis::builtin_data(geometry, c.data);
+        s.colormap = c.colormap;
         const gl::Verdict v = gl::judge(vis::render_image(s, mode), screenshot, gl::default_tolerance(c.mode));
         CAPTURE(v.comparison.unexplained_pixels);
         CAPTURE(v.allowed);
