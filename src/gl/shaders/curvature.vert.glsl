@@ -1,6 +1,6 @@
 // vis::CurvatureVertexShader (curvature_constant.hpp), listing 5: the vertex's value and its
 // colour from the colour map.
-#include "surface.glsl"
+#include "regions.glsl"
 #include "surface_vertex.glsl"
 
 uniform mat4 view_projection;

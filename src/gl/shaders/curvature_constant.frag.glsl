@@ -1,6 +1,6 @@
 // vis::CurvatureConstantFragmentShader (curvature_constant.hpp), listing 5 with listing 4's
 // max diagram: the value of the wedge with the largest coordinate, mapped per fragment.
-#include "surface.glsl"
+#include "regions.glsl"
 
 uniform DataUniforms u;
 uniform bool per_corner_data;  // corner data: triangle edges are region borders too

@@ -1,6 +1,6 @@
 // vis::EdgeRegionsFragmentShader (edge_regions.hpp): the value of the edge opposite the smallest
 // coordinate, mapped per fragment, then the region finish.
-#include "surface.glsl"
+#include "regions.glsl"
 
 uniform DataUniforms u;
 uniform bool per_halfedge_data;  // halfedge data: triangle edges are region borders too

@@ -1,6 +1,6 @@
 // vis::FaceFlatFragmentShader (face_flat.hpp): the face's value, mapped, lit with the interpolated
 // normal, with borders (the triangle edges) and the wireframe.
-#include "surface.glsl"
+#include "regions.glsl"
 
 uniform DataUniforms u;
 

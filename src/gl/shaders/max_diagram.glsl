@@ -1,5 +1,5 @@
 // Mode `max-diagram` (thesis 3.1, listing 1): include/baryviz/vis/shaders/max_diagram.hpp.
-#include "surface.glsl"
+#include "regions.glsl"
 
 // Listing 1's three colours, indexed by corner: blue, green, red.
 vec3 max_diagram_colour(int corner) {

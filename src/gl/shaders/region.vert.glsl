@@ -1,7 +1,7 @@
-// vis::RegionVertexShader (max_diagram.hpp): position and normal through, the vertex's colour
+// vis::RegionVertexShader (regions.hpp): position and normal through, the vertex's colour
 // and value as the per-vertex payload of the region geometry stage. Used by max-diagram,
 // edge-regions, edge-linear and face-flat.
-#include "surface.glsl"
+#include "regions.glsl"
 #include "surface_vertex.glsl"
 
 uniform mat4 view_projection;

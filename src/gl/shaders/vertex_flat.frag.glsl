@@ -1,6 +1,6 @@
 // vis::VertexFlatFragmentShader (vertex_flat.hpp), listing 4: the wedge colour of the largest
 // coordinate, the border blend and the overlays (no further lighting: the colour is lit).
-#include "surface.glsl"
+#include "regions.glsl"
 
 uniform OverlayUniforms overlay;
 

@@ -1,5 +1,5 @@
 // vis::VertexFlatVertexShader (vertex_flat.hpp), listing 2: the Phong colour at the vertex.
-#include "surface.glsl"
+#include "regions.glsl"
 #include "surface_vertex.glsl"
 
 uniform mat4 view_projection;

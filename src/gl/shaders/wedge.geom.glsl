@@ -1,9 +1,9 @@
-// vis::WedgeGeometryShader (surface.hpp), listing 3: emits the triangle unchanged with
+// vis::WedgeGeometryShader (regions.hpp), listing 3: emits the triangle unchanged with
 // coords = e_i at corner i and the three wedges as flat outputs. The wedge values come from the
 // vertices or, with has_per_face, from a buffer of three values per face fetched by
 // gl_PrimitiveIDIn (corner data, the edges opposite the corners, the face's halfedges, or the
 // face's value three times). Also emits the built-in barycentrics (see pass_through.geom.glsl).
-#include "surface.glsl"
+#include "regions.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 3) out;
