@@ -27,6 +27,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 #endif
 
@@ -142,13 +143,16 @@ public:
                 break;
             case '0': orbit_.reset(); break;
             case 'H': std::cout << kKeys << "\n"; break;
-            case 'S': screenshot(""); return true;
+            case 'S': screenshot_requested_ = true; return true;  // after the next draw
             case 'R': reference(); return true;
             default: return true;
         }
         display_ = Display::live;
         return true;
     }
+
+    // The S key was pressed since the last call.
+    bool screenshot_requested() { return std::exchange(screenshot_requested_, false); }
 
     // Saves what the back buffer holds now (call after draw(), before swap()).
     void screenshot(const std::string& path) {
@@ -250,6 +254,7 @@ private:
     Display display_ = Display::live;
     ImageRGBA8 difference_, reference_;
     int shots_ = 0;
+    bool screenshot_requested_ = false;
 };
 
 }  // namespace
@@ -298,7 +303,9 @@ int run_view(int argc, char** argv) {
             dirty = true;
         }
         if (!running) break;
-        if (dirty || scripted) viewer.draw();
+        const bool shoot = viewer.screenshot_requested();
+        if (dirty || scripted || shoot) viewer.draw();
+        if (shoot) viewer.screenshot("");
         dirty = false;
         if (scripted && frame >= std::max(frames, static_cast<int>(keys.size()) + 1)) {
             viewer.screenshot(p.get("--screenshot"));
