@@ -32,24 +32,13 @@ bool OrbitCamera::at_rest() const { return yaw_ == 0.0 && pitch_ == 0.0 && zoom_
 vis::Camera OrbitCamera::camera(const Mesh& mesh, int width, int height) const {
     if (at_rest()) return vis::fit_camera(mesh, width, height);
     // fit_camera's bounding sphere and frustum.
-    const BoundingBox box = bounding_box(mesh);
-    const glm::dvec3 centre = box.empty ? glm::dvec3(0.0) : 0.5 * (box.min + box.max);
-    double radius = 0.0;
-    for (const glm::dvec3& p : mesh.positions) radius = std::max(radius, glm::length(p - centre));
-    if (!(radius > 0.0)) radius = 1.0;
-    const double sqrt2 = std::sqrt(2.0);
-    const double sin_half_fov = std::sqrt(2.0 - sqrt2) / 2.0;
-    const double cot_half_fov = sqrt2 + 1.0;
-    const double distance = radius / sin_half_fov * zoom_;
+    const vis::BoundingSphere sphere = vis::bounding_sphere(mesh);
+    const glm::dvec3 centre = sphere.centre;
+    const double radius = sphere.radius;
+    const double distance = vis::fit_distance(radius) * zoom_;
     const double near = distance > 1.2 * radius ? 0.9 * (distance - radius) : 0.01 * radius;
     const double far = 1.1 * (distance + radius);
-    const double aspect = static_cast<double>(width) / height;
-    glm::dmat4 projection(0.0);
-    projection[0][0] = aspect >= 1.0 ? cot_half_fov / aspect : cot_half_fov;
-    projection[1][1] = aspect >= 1.0 ? cot_half_fov : cot_half_fov * aspect;
-    projection[2][2] = -(far + near) / (far - near);
-    projection[2][3] = -1.0;
-    projection[3][2] = -2.0 * far * near / (far - near);
+    const glm::dmat4 projection = vis::perspective_45(static_cast<double>(width) / height, near, far);
 
     glm::dmat4 rotation = glm::rotate(glm::dmat4(1.0), yaw_, glm::dvec3(0.0, 1.0, 0.0));
     rotation = glm::rotate(rotation, pitch_, glm::dvec3(1.0, 0.0, 0.0));
