@@ -308,7 +308,8 @@ TEST_CASE("face culling: counter-clockwise is front; back and front culling drop
             state.threads = 1;  // the counters are shared by all pixels
             draw(fb, state, test::WindowSpaceVertexShader{float(size), float(size)}, FacingCapture{&front, &back},
                  std::span<const glm::vec3>(v), std::span<const std::uint32_t>(counter_clockwise ? ccw : cw));
-            const bool culled = (cull == CullMode::back && counter_clockwise) || (cull == CullMode::front && !counter_clockwise);
+            // glFrontFace(GL_CCW): counter-clockwise is front, so back culling drops clockwise.
+            const bool culled = (cull == CullMode::back && !counter_clockwise) || (cull == CullMode::front && counter_clockwise);
             CAPTURE(static_cast<int>(cull));
             CAPTURE(counter_clockwise);
             CHECK((front + back == 0) == culled);
@@ -340,4 +341,33 @@ TEST_CASE("early depth test: occluded fragments are not shaded, and discarded on
     CHECK(fb.depth(2, 2) == 0.25f);  // kept: even x
     CHECK(fb.depth(3, 2) == 1.0f);   // discarded by both triangles: cleared value stays
     CHECK(fb.color(3, 2) == glm::vec4(0.0f));
+}
+
+TEST_CASE("back-face culling leaves a closed, outward-facing mesh looking the same; front culling shows its inside") {
+    // An octahedron around the origin, counter-clockwise seen from outside, seen from +z.
+    const std::vector<glm::vec3> p = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    const std::vector<std::uint32_t> idx = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+    struct Ortho {
+        using Input = glm::vec3;
+        using Output = ShaderVertex<>;
+        Output operator()(const glm::vec3& v) const { return {glm::vec4(v.x * 0.8f, v.y * 0.8f, -v.z * 0.5f, 1.0f)}; }
+    };
+    auto render = [&](CullMode cull) {
+        Framebuffer fb(32, 32);
+        fb.clear(glm::vec4(0.0f), 1.0f);
+        RenderState state;
+        state.viewport = {0, 0, 32, 32};
+        state.cull = cull;
+        draw(fb, state, Ortho{}, ConstantColorShader{glm::vec4(1.0f)}, std::span<const glm::vec3>(p),
+             std::span<const std::uint32_t>(idx));
+        std::vector<float> depth;
+        for (int y = 0; y < 32; ++y) {
+            for (int x = 0; x < 32; ++x) depth.push_back(fb.depth(x, y));
+        }
+        return depth;
+    };
+    const auto none = render(CullMode::none), back = render(CullMode::back), front = render(CullMode::front);
+    CHECK(back == none);              // the visible faces are the front faces
+    CHECK(front != none);             // with them culled, the far side shows
+    CHECK(front[16 * 32 + 16] > none[16 * 32 + 16]);  // and it is farther away
 }

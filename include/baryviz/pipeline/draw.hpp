@@ -141,8 +141,9 @@ void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const Projec
                    const typename V::Flat& flat, std::uint32_t primitive_id, PrimitiveChunk<V>& out) {
     const auto edges = setup_triangle({v[0]->snapped, v[1]->snapped, v[2]->snapped}, ctx.state.subpixel_bits);
     if (!edges) return;  // zero area after snapping
-    if (ctx.state.cull == CullMode::back && edges->counter_clockwise) return;
-    if (ctx.state.cull == CullMode::front && !edges->counter_clockwise) return;
+    // Front faces are counter-clockwise (glFrontFace(GL_CCW)): back culling drops clockwise ones.
+    if (ctx.state.cull == CullMode::back && !edges->counter_clockwise) return;
+    if (ctx.state.cull == CullMode::front && edges->counter_clockwise) return;
     PixelRect bounds = intersect(edges->bounds, ctx.grid.scissor);
     if (bounds.empty()) return;
 
