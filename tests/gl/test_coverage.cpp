@@ -179,27 +179,19 @@ TEST_CASE("random triangles on the sub-pixel grid inside the viewport: identical
     }
 }
 
-TEST_CASE("face culling: GL keeps counter-clockwise front faces under back culling, as the reference must") {
+TEST_CASE("face culling: GL and the reference keep counter-clockwise front faces under back culling") {
     BARYVIZ_REQUIRE_LLVMPIPE(renderer);
     // Two triangles side by side: the left one counter-clockwise (front), the right one clockwise.
     const Mesh mesh = window_mesh({{2, 2, 0.5}, {14, 2, 0.5}, {2, 14, 0.5}, {18, 2, 0.5}, {18, 14, 0.5}, {30, 2, 0.5}},
                                   {{0, 1, 2}, {3, 4, 5}}, "front and back");
     vis::Scene s = window_scene(mesh, 32);
     auto drawn = [](const ImageRGBA8& image, int x, std::uint8_t id) { return image.at(x, 31 - 4)[0] == id; };
-    s.state.cull = CullMode::back;
-    // The reference drops counter-clockwise triangles under CullMode::back and clockwise ones
-    // under CullMode::front (include/baryviz/pipeline/draw.hpp), the opposite of OpenGL's culling
-    // with glFrontFace(GL_CCW), although it calls counter-clockwise faces front faces.
-    const bool reference_inverted = !drawn(vis::render_image(s, primitive_id()), 4, 1);
-    WARN_MESSAGE(!reference_inverted, "the reference culls its front (counter-clockwise) faces under CullMode::back: "
-                                      "culled images differ from OpenGL's until the reference is fixed");
     for (CullMode cull : {CullMode::none, CullMode::back, CullMode::front}) {
         s.state.cull = cull;
         const ImageRGBA8 gl_image = renderer->render_image(s, primitive_id());
         CAPTURE(static_cast<int>(cull));
         CHECK(drawn(gl_image, 4, 1) == (cull != CullMode::front));
         CHECK(drawn(gl_image, 20, 2) == (cull != CullMode::back));
-        if (cull != CullMode::none && reference_inverted) continue;
         CHECK(compare_images(vis::render_image(s, primitive_id()), gl_image).bitwise_equal);
     }
 }
