@@ -86,7 +86,8 @@ TEST_CASE("render cli: unknown names and misplaced options exit 2 and say what i
         {"--mode flat --colorbar", "--colorbar needs data"},
         {"--mode max-diagram --view sideways", "--view: expected front or tilted"},
     };
-    for (const auto& [arguments, message] : cases) {
+    for (const auto& item : cases) {
+        const std::string arguments = item.first, message = item.second;  // copies: Clang 14 cannot capture bindings
         CAPTURE(arguments);
         const Run r = run(base + arguments);
         CAPTURE(r.output);
