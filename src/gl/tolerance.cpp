@@ -1,5 +1,5 @@
 // The measured tolerances of the OpenGL backend against the reference (tolerance.hpp). Every
-// number is explained in src/gl/README-tolerances.md; measured with Mesa 22.3.6 llvmpipe
+// number is explained in README.md, "Measured differences and tolerances"; measured with Mesa 22.3.6 llvmpipe
 // (LLVM 15, 256 bits) over every built-in shape at 128², 256² and 512² (and 192×128-type
 // wide images), with the default scene and the variants wireframe, borders, hard borders,
 // isolines, depth test off, unlit, thesis and turbo maps, the colour route, vertex, corner and

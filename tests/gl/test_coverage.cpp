@@ -4,7 +4,7 @@
 // the automatic camera, triangles with edges exactly through pixel centres, random triangles --
 // and a reference with another fill rule must be caught. (Triangles crossing the viewport's x/y
 // edges are not compared exactly: llvmpipe clips them at the view volume, the reference does not,
-// which may move the clipped edge by a pixel -- README-tolerances.md.)
+// which may move the clipped edge by a pixel -- README.md, "Measured differences and tolerances".)
 #include "gl_test_support.hpp"
 
 #include "baryviz/image/compare.hpp"

@@ -67,7 +67,7 @@ TEST_CASE("overlays reach the GPU: wireframe, region borders, hard borders, isol
                 check_within(test::judge_scene(*renderer, hard, mode), std::string(shape_name) + " hard " + std::string(mode.name));
             }
             // Not on the icosphere: its Gaussian curvature spans 0.1% of its value, with plateaus
-            // at vertex values, so the isolines are ill-conditioned there (README-tolerances.md).
+            // at vertex values, so the isolines are ill-conditioned there (README.md, "Measured differences and tolerances").
             if (mode.interpolated && base.data && std::string(shape_name) != "icosphere") {
                 vis::Scene iso = base;
                 iso.isolines = 6;

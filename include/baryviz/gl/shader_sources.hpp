@@ -6,7 +6,7 @@
 // `<name>.glsl` files are libraries that stages pull in with `#include "<name>.glsl"`
 // (resolved by program.hpp before compiling, each file at most once per stage, like
 // `#pragma once`). The libraries mirror the C++ shader headers of include/baryviz/vis/shaders/,
-// function for function (src/gl/README-table.md).
+// function for function (README.md, "Which functor is which shader").
 #include <span>
 #include <string_view>
 

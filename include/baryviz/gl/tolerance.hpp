@@ -2,7 +2,7 @@
 // How far an OpenGL image may be from the reference image of the same scene, per mode: the
 // defaults of `baryviz verify` and of the gl tests, measured on Mesa's llvmpipe against the CPU
 // reference over every built-in shape, 128² to 512², and the overlay and data variants
-// (the numbers and their reasons: src/gl/README-tolerances.md).
+// (the numbers and their reasons: README.md, "Measured differences and tolerances").
 //
 // A comparison (image/compare.hpp) with threshold T and position tolerance P leaves some
 // pixels unexplained. The GL image is within tolerance when there are at most
