@@ -116,7 +116,7 @@ int run_verify(int argc, char** argv) {
                 "Renders the same scene with the CPU reference and with OpenGL (offscreen, EGL) and compares them mode\n"
                 "by mode: pixels differing, the largest channel difference, pixels not explained within the threshold\n"
                 "T and position tolerance P against the outliers allowed, PSNR. The defaults of T, P and the outlier\n"
-                "allowance are each mode's, measured on Mesa's llvmpipe (README.md, "Measured differences and tolerances"); the flags\n"
+                "allowance are each mode's, measured on Mesa's llvmpipe (README.md, section Measured differences and tolerances); the flags\n"
                 "override them for every mode. Prints which OpenGL renderer ran (GL_RENDERER). The reference snaps to\n"
                 "the GPU's GL_SUBPIXEL_BITS. Exit status: 0 within tolerance, 1 some mode outside, 2 bad input or no\n"
                 "OpenGL context.");
