@@ -91,10 +91,17 @@ double sum_of(const std::vector<double>& v) {
     return s;
 }
 
-double process_cpu_seconds() {
+struct CpuUse {
+    double user_s = 0, system_s = 0;
+    long long minor_faults = 0;
+};
+
+CpuUse process_cpu() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
-    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    return {static_cast<double>(u.ru_utime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec),
+            static_cast<double>(u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_stime.tv_usec),
+            static_cast<long long>(u.ru_minflt)};
 }
 
 // The part of a frame that both backends share: vis::prepare_mode_inputs (scene -> vertex and
@@ -153,11 +160,15 @@ int run(const Options& o) {
     std::unique_ptr<FrameSource> source = make_frame_source(backend, *prepared);
     // CPU time of the whole process (every thread, the driver's too) inside the frame calls:
     // divided by the frames' wall time, the cores a frame kept busy on average.
-    double frame_cpu_s = 0.0;
+    double frame_cpu_s = 0.0, frame_system_s = 0.0;
+    long long frame_faults = 0;
     const vis::FrameFunction frame = [&] {
-        const double c0 = process_cpu_seconds();
+        const CpuUse c0 = process_cpu();
         ImageRGBA8 image = source->frame();
-        frame_cpu_s += process_cpu_seconds() - c0;
+        const CpuUse c1 = process_cpu();
+        frame_cpu_s += (c1.user_s + c1.system_s) - (c0.user_s + c0.system_s);
+        frame_system_s += c1.system_s - c0.system_s;
+        frame_faults += c1.minor_faults - c0.minor_faults;
         return image;
     };
     int frames = 0, warmups = warmup, timed_warmup = warmup;
@@ -170,7 +181,8 @@ int run(const Options& o) {
         frames = to_int("--frames", frames_text, 1, 100000);
     }
     for (; timed_warmup > 0; --timed_warmup) (void)frame();
-    frame_cpu_s = 0.0;  // count the timed frames only
+    frame_cpu_s = frame_system_s = 0.0;  // count the timed frames only
+    frame_faults = 0;
     std::string first_hash;
     int mismatches = 0;
     ImageRGBA8 last;
@@ -225,6 +237,8 @@ int run(const Options& o) {
         .add("pixels_per_s", static_cast<double>(pixels) / median_s)
         .add("mode_inputs_ms", inputs)
         .add("cpu_cores_used", frame_cpu_s * 1000.0 / sum_of(times.milliseconds))
+        .add("system_cpu_share", frame_cpu_s > 0 ? frame_system_s / frame_cpu_s : 0.0)
+        .add("page_faults_per_frame", static_cast<double>(frame_faults) / frames)
         .add("hash", first_hash)
         .add("expected_hash", expect)
         .add("hash_mismatches", mismatches)

@@ -54,7 +54,7 @@ std::string decade_label(double value) {
 }
 
 void draw_panel(ImageRGBA8& image, const PlotPanel& panel, int left, int top, int width, int height) {
-    const int ml = 90, mr = 20, mt = 40, mb = 70;  // margins
+    const int ml = 90, mr = 20, mt = 70, mb = 70;  // margins
     const int x0 = left + ml, x1 = left + width - mr, y0 = top + mt, y1 = top + height - mb;
     double lo_x = std::numeric_limits<double>::max(), hi_x = 0, lo_y = lo_x, hi_y = 0;
     for (const PlotSeries& s : panel.series) {
@@ -87,7 +87,7 @@ void draw_panel(ImageRGBA8& image, const PlotPanel& panel, int left, int top, in
     line(image, x1, y0, x1, y1, 0, kBlack);
     vis::draw_text(image, left + (width - vis::text_width(panel.title, 2)) / 2, top + 10, panel.title, 2, kBlack);
     vis::draw_text(image, x0 + (x1 - x0 - vis::text_width(panel.x_label, 2)) / 2, y1 + 36, panel.x_label, 2, kBlack);
-    vis::draw_text(image, left + 6, top + 10 + 22, panel.y_label, 2, kBlack);
+    vis::draw_text(image, left + 6, top + 38, panel.y_label, 2, kBlack);
 
     // Slope-1 guide (cost proportional to x) through the first series' first point.
     if (!panel.series.empty() && !panel.series[0].points.empty()) {
