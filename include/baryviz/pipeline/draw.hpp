@@ -10,6 +10,10 @@
 //                          every bin is the submission order;
 //   3. raster stage    -- tiles in parallel (OpenMP); within a tile the chunks' bins are
 //                          walked in order, so triangles hit each pixel in submission order.
+//   Stages 2 and 3 run once per batch of consecutive triangles (kBatchChunks chunks), batch
+//   after batch, so their memory is bounded by one batch whatever the mesh size (as llvmpipe
+//   flushes its scene when its bins fill up). All working memory is reused from draw to draw
+//   (draw_scratch.hpp).
 //                          Rows are walked bottom to top, each row's span solved exactly from
 //                          the edge functions (raster.hpp), and fragments are shaded in 2×2
 //                          quads with helper lanes (shader.hpp).
@@ -22,6 +26,7 @@
 // submission order, and on per-sample arithmetic that is the same whichever thread or tile
 // runs it. The thread count and the tile size change nothing but the speed.
 #include "baryviz/pipeline/clipping.hpp"
+#include "baryviz/pipeline/draw_scratch.hpp"
 #include "baryviz/pipeline/fixed_point.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/pipeline/interpolation.hpp"
@@ -74,6 +79,10 @@ struct SetupTriangle {
     std::uint32_t primitive_id;
 };
 
+// The primitive stage's unit of parallel work, and how many of them make one batch.
+inline constexpr long long kChunkTriangles = 1024;
+inline constexpr long long kBatchChunks = 64;
+
 struct TileGrid {
     int tile_size, columns, rows;
     PixelRect scissor;
@@ -89,13 +98,6 @@ inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
     return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
-// One parallel chunk of the primitive stage: its triangles and, per tile, their indices.
-template <class V>
-struct PrimitiveChunk {
-    std::vector<SetupTriangle<V>> triangles;
-    std::vector<std::vector<std::uint32_t>> bins;
-};
-
 template <class V>
 struct PrimitiveContext {
     const RenderState& state;
@@ -106,11 +108,24 @@ struct PrimitiveContext {
 // A vertex classified against the clip planes and, when inside all of them, projected and
 // snapped. Done once per vertex of the buffer when there is no geometry stage (a vertex is
 // shared by about six triangles), else once per vertex of each assembled triangle.
+// Only what setup reads is kept (20 bytes: this array is as long as the vertex buffer).
 struct ProjectedVertex {
     unsigned outcode;  // bit i: outside clip plane i; kNeedsClipping: see below
-    WindowVertex window;
-    SnappedVertex snapped;
+    float z, inv_w;    // window depth and 1 / w_clip
+    std::int32_t x, y;  // snapped; |x|, |y| <= kSnappedLimit < 2^31 inside the clip planes
+
+    SnappedVertex snapped() const { return {x, y}; }
 };
+static_assert(kSnappedLimit < (std::int64_t{1} << 31));
+
+inline ProjectedVertex project_window_vertex(const WindowVertex& w, int subpixel_bits) {
+    ProjectedVertex p{};
+    p.z = w.z;
+    p.inv_w = w.inv_w;
+    p.x = static_cast<std::int32_t>(snap_to_subpixel(w.x, subpixel_bits));
+    p.y = static_cast<std::int32_t>(snap_to_subpixel(w.y, subpixel_bits));
+    return p;
+}
 // Set for a vertex inside every plane but with w <= 0 (only the clip-space origin): it takes
 // the clipping path, whose setup rejects it.
 inline constexpr unsigned kNeedsClipping = 1u << 6;
@@ -129,17 +144,15 @@ inline ProjectedVertex project_vertex(const glm::vec4& clip, const ClipPlanes& p
         p.outcode = kNeedsClipping;
         return p;
     }
-    p.window = window_from_clip(clip, state.viewport);
-    p.snapped = {snap_to_subpixel(p.window.x, state.subpixel_bits), snap_to_subpixel(p.window.y, state.subpixel_bits)};
-    return p;
+    return project_window_vertex(window_from_clip(clip, state.viewport), state.subpixel_bits);
 }
 
 // Setup, culling and binning of one triangle whose vertices are projected and snapped.
 template <class V>
 void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const ProjectedVertex*, 3>& v,
                    const std::array<std::array<float, attribute_count_v<V>>, 3>& attributes,
-                   const typename V::Flat& flat, std::uint32_t primitive_id, PrimitiveChunk<V>& out) {
-    const auto edges = setup_triangle({v[0]->snapped, v[1]->snapped, v[2]->snapped}, ctx.state.subpixel_bits);
+                   const typename V::Flat& flat, std::uint32_t primitive_id, ChunkScratch& out) {
+    const auto edges = setup_triangle({v[0]->snapped(), v[1]->snapped(), v[2]->snapped()}, ctx.state.subpixel_bits);
     if (!edges) return;  // zero area after snapping
     // Front faces are counter-clockwise (glFrontFace(GL_CCW)): back culling drops clockwise ones.
     if (ctx.state.cull == CullMode::back && !edges->counter_clockwise) return;
@@ -148,13 +161,13 @@ void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const Projec
     if (bounds.empty()) return;
 
     const std::uint32_t index = static_cast<std::uint32_t>(out.triangles.size());
-    SetupTriangle<V>& t = out.triangles.emplace_back();
+    SetupTriangle<V>& t = out.triangles.emplace_back<SetupTriangle<V>>();
     t.edges = *edges;
     t.edges.bounds = bounds;
     t.inv_twice_area = 1.0 / static_cast<double>(t.edges.twice_area);
     for (int i = 0; i < 3; ++i) {
-        t.inv_w[i] = v[i]->window.inv_w;
-        t.z[i] = v[i]->window.z;
+        t.inv_w[i] = v[i]->inv_w;
+        t.z[i] = v[i]->z;
     }
     t.attributes = attributes;
     t.flat = flat;
@@ -162,7 +175,9 @@ void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const Projec
 
     const int ts = ctx.grid.tile_size;
     for (int ty = bounds.y0 / ts; ty <= (bounds.y1 - 1) / ts; ++ty) {
-        for (int tx = bounds.x0 / ts; tx <= (bounds.x1 - 1) / ts; ++tx) out.bins[ty * ctx.grid.columns + tx].push_back(index);
+        for (int tx = bounds.x0 / ts; tx <= (bounds.x1 - 1) / ts; ++tx) {
+            out.bins.add(static_cast<std::uint32_t>(ty * ctx.grid.columns + tx), index);
+        }
     }
 }
 
@@ -170,7 +185,7 @@ void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const Projec
 // `projected` holds its vertices' classification when the vertex stage computed it already.
 template <class V>
 void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<V, 3>& tri, std::uint32_t primitive_id,
-                    PrimitiveChunk<V>& out, std::array<const ProjectedVertex*, 3> projected = {}) {
+                    ChunkScratch& out, std::array<const ProjectedVertex*, 3> projected = {}) {
     constexpr std::size_t N = attribute_count_v<V>;
     std::array<ProjectedVertex, 3> local;
     std::array<std::array<float, N>, 3> attributes;
@@ -201,9 +216,7 @@ void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<V, 3>& tri,
         for (int j = 0; j < 3; ++j) {
             const glm::vec4 clip(polygon.vertex[k[j]].position);
             if (!(clip.w > 0.0f)) usable = false;  // only a degenerate remnant of clipping at w = 0
-            piece[j].window = window_from_clip(clip, ctx.state.viewport);
-            piece[j].snapped = {snap_to_subpixel(piece[j].window.x, ctx.state.subpixel_bits),
-                                snap_to_subpixel(piece[j].window.y, ctx.state.subpixel_bits)};
+            piece[j] = project_window_vertex(window_from_clip(clip, ctx.state.viewport), ctx.state.subpixel_bits);
             piece_attributes[j] = polygon.vertex[k[j]].attributes;
         }
         if (usable) setup_and_bin(ctx, {&piece[0], &piece[1], &piece[2]}, piece_attributes, flat, primitive_id, out);
@@ -355,55 +368,71 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
 
     // 1. Vertex stage; without a geometry stage, vertices are also classified and snapped here.
     constexpr bool pass_through = std::is_same_v<GS, PassThroughGeometry<VOut>>;
-    std::vector<VOut> shaded(vertices.size());
-    std::vector<detail::ProjectedVertex> projected(pass_through ? vertices.size() : 0);
+    DrawScratch& scratch = this_thread_draw_scratch();
+    VOut* const shaded = scratch.shaded.resize<VOut>(vertices.size());
+    detail::ProjectedVertex* const projected =
+        scratch.projected.resize<detail::ProjectedVertex>(pass_through ? vertices.size() : 0);
     const long long vertex_count = static_cast<long long>(vertices.size());
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (long long i = 0; i < vertex_count; ++i) {
-        shaded[i] = vertex_shader(vertices[i]);
-        if constexpr (pass_through) projected[i] = detail::project_vertex(shaded[i].position, planes, state);
-    }
-
-    // 2. Primitive stage, in chunks of consecutive triangles.
-
-    const long long triangle_count = static_cast<long long>(indices.size() / 3);
-    const long long chunk_size = 4096;
-    const long long chunk_count = (triangle_count + chunk_size - 1) / chunk_size;
-    std::vector<detail::PrimitiveChunk<GOut>> chunks(static_cast<std::size_t>(chunk_count));
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (long long c = 0; c < chunk_count; ++c) {
-        detail::PrimitiveChunk<GOut>& chunk = chunks[c];
-        chunk.bins.resize(grid.count());
-        Emitter<GOut> emitter;
-        const long long end = std::min(triangle_count, (c + 1) * chunk_size);
-        chunk.triangles.reserve(static_cast<std::size_t>(end - c * chunk_size));
-        for (long long p = c * chunk_size; p < end; ++p) {
-            const std::array<VOut, 3> tri = {shaded[indices[3 * p]], shaded[indices[3 * p + 1]],
-                                             shaded[indices[3 * p + 2]]};
-            if constexpr (pass_through) {
-                detail::clip_and_setup(ctx, tri, static_cast<std::uint32_t>(p), chunk,
-                                       {&projected[indices[3 * p]], &projected[indices[3 * p + 1]],
-                                        &projected[indices[3 * p + 2]]});
-            } else {
-                emitter.reset();
-                geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
-                for (const auto& out : emitter.triangles()) {
-                    detail::clip_and_setup(ctx, out, static_cast<std::uint32_t>(p), chunk);
-                }
-            }
+        ::new (static_cast<void*>(shaded + i)) VOut(vertex_shader(vertices[i]));
+        if constexpr (pass_through) {
+            ::new (static_cast<void*>(projected + i)) detail::ProjectedVertex(
+                detail::project_vertex(shaded[i].position, planes, state));
         }
     }
 
-    // 3. Raster stage, tiles in parallel.
+    // 2.–3. Primitive and raster stages, one batch of consecutive triangles at a time, so that
+    // the setup triangles and bins in memory are bounded by one batch, whatever the mesh size.
+    // Batches run in submission order and each is rasterized completely before the next, so
+    // every pixel still sees its triangles in submission order.
+    const long long triangle_count = static_cast<long long>(indices.size() / 3);
+    const long long chunk_count = (triangle_count + detail::kChunkTriangles - 1) / detail::kChunkTriangles;
     const int tile_count = grid.count();
+    if (scratch.chunks.size() < static_cast<std::size_t>(detail::kBatchChunks)) scratch.chunks.resize(detail::kBatchChunks);
+    for (long long first_chunk = 0; first_chunk < chunk_count; first_chunk += detail::kBatchChunks) {
+        const long long batch_chunks = std::min<long long>(detail::kBatchChunks, chunk_count - first_chunk);
+
+        // 2. Primitive stage: chunks in parallel, each with its own triangles and bins (no lock).
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (int tile_index = 0; tile_index < tile_count; ++tile_index) {
-        const PixelRect tile = detail::intersect(grid.tile(tile_index), grid.scissor);
-        if (tile.empty()) continue;
-        std::array<Fragment<GOut>, 4> quad{};
-        for (const auto& chunk : chunks) {
-            for (const std::uint32_t t : chunk.bins[tile_index]) {
-                detail::rasterize_in_tile(chunk.triangles[t], tile, fb, state, fragment_shader, quad);
+        for (long long k = 0; k < batch_chunks; ++k) {
+            ChunkScratch& chunk = scratch.chunks[k];
+            chunk.triangles.clear();
+            chunk.bins.clear();
+            Emitter<GOut> emitter;
+            const long long begin = (first_chunk + k) * detail::kChunkTriangles;
+            const long long end = std::min(triangle_count, begin + detail::kChunkTriangles);
+            for (long long p = begin; p < end; ++p) {
+                const std::uint32_t* const tri_indices = &indices[3 * p];
+                const std::array<VOut, 3> tri = {shaded[tri_indices[0]], shaded[tri_indices[1]], shaded[tri_indices[2]]};
+                if constexpr (pass_through) {
+                    detail::clip_and_setup(ctx, tri, static_cast<std::uint32_t>(p), chunk,
+                                           {&projected[tri_indices[0]], &projected[tri_indices[1]],
+                                            &projected[tri_indices[2]]});
+                } else {
+                    emitter.reset();
+                    geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
+                    for (const auto& out : emitter.triangles()) {
+                        detail::clip_and_setup(ctx, out, static_cast<std::uint32_t>(p), chunk);
+                    }
+                }
+            }
+            chunk.bins.sort(tile_count);
+        }
+
+        // 3. Raster stage: tiles in parallel; within a tile, the batch's chunks in order.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+        for (int tile_index = 0; tile_index < tile_count; ++tile_index) {
+            const PixelRect tile = detail::intersect(grid.tile(tile_index), grid.scissor);
+            if (tile.empty()) continue;
+            std::array<Fragment<GOut>, 4> quad{};
+            for (long long k = 0; k < batch_chunks; ++k) {
+                const ChunkScratch& chunk = scratch.chunks[k];
+                const auto* const triangles = chunk.triangles.data<detail::SetupTriangle<GOut>>();
+                const std::uint32_t* const bin = chunk.bins.triangles.data();
+                for (std::uint32_t i = chunk.bins.offsets[tile_index]; i < chunk.bins.offsets[tile_index + 1]; ++i) {
+                    detail::rasterize_in_tile(triangles[bin[i]], tile, fb, state, fragment_shader, quad);
+                }
             }
         }
     }

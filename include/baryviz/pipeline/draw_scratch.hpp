@@ -1,0 +1,106 @@
+#pragma once
+// The working memory of draw(): kept between draws, so that a repeated frame allocates nothing.
+//
+// A draw needs memory proportional to its vertex count (shaded and projected vertices) and to
+// one batch of triangles (setup triangles and bins; draw.hpp). Allocating it afresh every frame
+// costs a page fault per 4 KiB touched, which on a virtual machine can cost more than the
+// rasterization itself, and with two threads the faults serialize on the kernel's memory map
+// lock. So, like a GL context's memory pools, the buffers live on: one DrawScratch per calling
+// thread (each thread that calls draw() has its own; OpenMP workers only write into the
+// caller's), grown as needed and never shrunk until release_draw_scratch().
+//
+// What it holds never changes a pixel: every buffer is fully written before it is read.
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <new>
+#include <type_traits>
+#include <vector>
+
+namespace baryviz {
+
+// Raw, reusable storage for an array of one trivially copyable type at a time.
+class ScratchArray {
+public:
+    // Room for `count` objects of T, contents unspecified; the array's size becomes `count`.
+    template <class T>
+    T* resize(std::size_t count) {
+        check<T>();
+        reserve_bytes(count * sizeof(T));
+        size_ = count;
+        return data<T>();
+    }
+    // Appends one default-initialized T and returns it.
+    template <class T>
+    T& emplace_back() {
+        check<T>();
+        if ((size_ + 1) * sizeof(T) > capacity_bytes()) reserve_bytes(std::max<std::size_t>(2 * capacity_bytes(), 64 * sizeof(T)));
+        return *::new (static_cast<void*>(data<T>() + size_++)) T;
+    }
+    template <class T>
+    T* data() {
+        return std::launder(reinterpret_cast<T*>(storage_.data()));
+    }
+    template <class T>
+    const T* data() const {
+        return std::launder(reinterpret_cast<const T*>(storage_.data()));
+    }
+    std::size_t size() const { return size_; }
+    void clear() { size_ = 0; }
+    void release() {
+        storage_ = {};
+        size_ = 0;
+    }
+
+private:
+    template <class T>
+    static constexpr void check() {
+        static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>,
+                      "ScratchArray holds trivially copyable types only");
+        static_assert(alignof(T) <= alignof(std::max_align_t), "over-aligned type");
+    }
+    std::size_t capacity_bytes() const { return storage_.size() * sizeof(std::max_align_t); }
+    void reserve_bytes(std::size_t bytes) {  // keeps the contents (they are trivially copyable)
+        const std::size_t blocks = (bytes + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t);
+        if (blocks > storage_.size()) storage_.resize(blocks);
+    }
+
+    std::vector<std::max_align_t> storage_;
+    std::size_t size_ = 0;
+};
+
+// The bins of one chunk of consecutive triangles (draw.hpp), by a counting sort: the triangles
+// overlapping tile t are triangles[offsets[t] .. offsets[t + 1]), in submission order.
+struct ChunkBins {
+    std::vector<std::uint32_t> pairs;      // (tile, triangle) as appended during setup
+    std::vector<std::uint32_t> offsets;    // tile count + 1
+    std::vector<std::uint32_t> triangles;  // chunk-local triangle indices, grouped by tile
+
+    void clear() { pairs.clear(); }
+    void add(std::uint32_t tile, std::uint32_t triangle) {
+        pairs.push_back(tile);
+        pairs.push_back(triangle);
+    }
+    // Groups the pairs by tile, keeping their order within each tile (a stable counting sort).
+    void sort(int tile_count);
+};
+
+// One chunk's working memory: its setup triangles and their bins.
+struct ChunkScratch {
+    ScratchArray triangles;
+    ChunkBins bins;
+};
+
+struct DrawScratch {
+    ScratchArray shaded;     // vertex shader outputs, one per vertex
+    ScratchArray projected;  // clip codes and snapped positions, one per vertex
+    std::vector<ChunkScratch> chunks;  // one batch's chunks
+};
+
+// The calling thread's scratch (created on first use).
+DrawScratch& this_thread_draw_scratch();
+
+// Frees the calling thread's scratch memory; the next draw allocates it again.
+void release_draw_scratch();
+
+}  // namespace baryviz
