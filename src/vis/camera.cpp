@@ -33,8 +33,9 @@ glm::dmat4 perspective_45(double aspect, double near, double far) {
     return projection;
 }
 
-Camera fit_camera(const Mesh& mesh, int width, int height) {
-    const BoundingSphere sphere = bounding_sphere(mesh);
+Camera fit_camera(const Mesh& mesh, int width, int height) { return fit_camera(bounding_sphere(mesh), width, height); }
+
+Camera fit_camera(const BoundingSphere& sphere, int width, int height) {
     const double distance = fit_distance(sphere.radius);
     const double near = 0.9 * (distance - sphere.radius), far = 1.1 * (distance + sphere.radius);
     const glm::dmat4 projection = perspective_45(static_cast<double>(width) / height, near, far);

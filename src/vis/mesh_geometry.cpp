@@ -8,6 +8,7 @@ MeshGeometry build_mesh_geometry(const Mesh& mesh) {
     g.mesh = &mesh;
     g.topology = build_topology(mesh);
     g.curvature = compute_curvature(mesh, g.topology);
+    g.bounds = bounding_sphere(mesh);
     return g;
 }
 

@@ -1,20 +1,22 @@
 // Preparing a mode's buffers and uniforms from a scene (mode_inputs.hpp).
 #include "baryviz/vis/mode_inputs.hpp"
 
+#include "baryviz/pipeline/threads.hpp"
+
 #include <limits>
 
 namespace baryviz::vis {
 
 namespace {
 
-glm::dvec3 bounding_box_centre(const Mesh& mesh) {
-    const BoundingBox box = bounding_box(mesh);
-    return box.empty ? glm::dvec3(0.0) : 0.5 * (box.min + box.max);
-}
-
-std::vector<glm::vec3> per_face_wedges(const ElementData& d, const Mesh& mesh, const MeshTopology& topology) {
+// Every loop below writes each element from its inputs alone, so splitting it among threads
+// cannot change a value.
+std::vector<glm::vec3> per_face_wedges(const ElementData& d, const Mesh& mesh, const MeshTopology& topology,
+                                       int threads) {
     std::vector<glm::vec3> out(mesh.triangles.size());
-    for (std::size_t f = 0; f < out.size(); ++f) {
+    const long long faces = static_cast<long long>(out.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long long f = 0; f < faces; ++f) {
         for (int i = 0; i < 3; ++i) {
             float v = 0.0f;
             switch (d.element) {
@@ -42,24 +44,30 @@ ModeInputs prepare_mode_inputs(const Scene& scene, const Camera& camera) {
     if (in.has_data) in.displayed = displayed_data(scene, g);
     in.colouring = data_colouring(scene, in.displayed);
 
-    const std::size_t nv = mesh.positions.size();
-    in.vertices.resize(nv);
+    const int threads = resolve_thread_count(scene.state.threads);
+    const long long nv = static_cast<long long>(mesh.positions.size());
+    in.vertices.resize(static_cast<std::size_t>(nv));
     const bool vertex_values = in.has_data && in.displayed.element == Element::vertex;
-    for (std::size_t v = 0; v < nv; ++v) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long long v = 0; v < nv; ++v) {
         SurfaceVertex& out = in.vertices[v];
         out.position = glm::vec3(mesh.positions[v]);
         out.normal = glm::vec3(g.curvature.vertex_normal[v]);
         out.value = vertex_values ? in.displayed.values[v] : std::numeric_limits<float>::quiet_NaN();
         out.colour = 0.5f + 0.5f * out.normal;
     }
-    in.indices.reserve(3 * mesh.triangles.size());
-    for (const Triangle& t : mesh.triangles) in.indices.insert(in.indices.end(), t.begin(), t.end());
+    const long long nf = static_cast<long long>(mesh.triangles.size());
+    in.indices.resize(static_cast<std::size_t>(3 * nf));
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long long f = 0; f < nf; ++f) {
+        for (int i = 0; i < 3; ++i) in.indices[3 * f + i] = mesh.triangles[f][i];
+    }
     if (in.has_data && in.displayed.element != Element::vertex) {
-        in.per_face = per_face_wedges(in.displayed, mesh, g.topology);
+        in.per_face = per_face_wedges(in.displayed, mesh, g.topology, threads);
     }
 
-    in.phong = make_phong_uniforms(scene.lighting, world_lights(scene.lighting, camera, bounding_box_centre(mesh)),
-                                   camera.eye);
+    // The lights are placed around the bounding box's centre, as fit_camera frames it.
+    in.phong = make_phong_uniforms(scene.lighting, world_lights(scene.lighting, camera, g.bounds.centre), camera.eye);
     in.overlay.wireframe = scene.wireframe;
     in.overlay.wireframe_width = scene.wireframe_width;
     in.overlay.borders = scene.borders;

@@ -103,8 +103,12 @@ void prepare(PreparedScene& p, const Scene& scene) {
 }  // namespace
 
 Camera scene_camera(const Scene& scene) {
-    return scene.camera_mode == CameraMode::window ? window_camera(scene.width, scene.height)
-                                                   : fit_camera(*scene.mesh, scene.width, scene.height);
+    if (scene.camera_mode == CameraMode::window) return window_camera(scene.width, scene.height);
+    // The bounding sphere is part of the prepared geometry: not recomputed every frame.
+    if (scene.geometry != nullptr && scene.geometry->mesh == scene.mesh) {
+        return fit_camera(scene.geometry->bounds, scene.width, scene.height);
+    }
+    return fit_camera(*scene.mesh, scene.width, scene.height);
 }
 
 std::span<const RenderMode> render_modes() { return kModes; }

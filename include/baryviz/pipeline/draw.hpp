@@ -147,6 +147,9 @@ inline ProjectedVertex project_vertex(const glm::vec4& clip, const ClipPlanes& p
     return project_window_vertex(window_from_clip(clip, state.viewport), state.subpixel_bits);
 }
 
+// Bitwise equality (so -0 != +0 and NaN == the same NaN): the projection of equal bits is equal.
+inline bool same_bits(const glm::vec4& a, const glm::vec4& b) { return std::memcmp(&a, &b, sizeof(glm::vec4)) == 0; }
+
 // Setup, culling and binning of one triangle whose vertices are projected and snapped.
 template <class V>
 void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const ProjectedVertex*, 3>& v,
@@ -347,13 +350,19 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
     if (indices.size() % 3 != 0) {
         throw InputError("draw: index count " + std::to_string(indices.size()) + " is not a multiple of 3");
     }
-    for (std::size_t i = 0; i < indices.size(); ++i) {
-        if (indices[i] >= vertices.size()) {
-            throw InputError("draw: index " + std::to_string(indices[i]) + " at position " + std::to_string(i) +
-                             " is out of range (" + std::to_string(vertices.size()) + " vertices)");
-        }
-    }
     const int threads = resolve_thread_count(state.threads);
+    // The first index out of range, if any (a min reduction: the same for every thread count).
+    const long long index_count = static_cast<long long>(indices.size());
+    long long first_bad = index_count;
+#pragma omp parallel for schedule(static) num_threads(threads) reduction(min : first_bad)
+    for (long long i = 0; i < index_count; ++i) {
+        if (indices[i] >= vertices.size()) first_bad = std::min(first_bad, i);
+    }
+    if (first_bad < index_count) {
+        throw InputError("draw: index " + std::to_string(indices[first_bad]) + " at position " +
+                         std::to_string(first_bad) + " is out of range (" + std::to_string(vertices.size()) +
+                         " vertices)");
+    }
 
     detail::TileGrid grid;
     grid.tile_size = state.tile_size;
@@ -366,20 +375,19 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
     const ClipPlanes planes = make_clip_planes(state.viewport, state.subpixel_bits);
     const detail::PrimitiveContext<GOut> ctx{state, planes, grid};
 
-    // 1. Vertex stage; without a geometry stage, vertices are also classified and snapped here.
+    // 1. Vertex stage. Vertices are also classified and snapped here, once per vertex: the
+    //    primitive stage reuses that for every triangle vertex whose position the geometry
+    //    stage passed on unchanged (always, without a geometry stage).
     constexpr bool pass_through = std::is_same_v<GS, PassThroughGeometry<VOut>>;
     DrawScratch& scratch = this_thread_draw_scratch();
     VOut* const shaded = scratch.shaded.resize<VOut>(vertices.size());
-    detail::ProjectedVertex* const projected =
-        scratch.projected.resize<detail::ProjectedVertex>(pass_through ? vertices.size() : 0);
+    detail::ProjectedVertex* const projected = scratch.projected.resize<detail::ProjectedVertex>(vertices.size());
     const long long vertex_count = static_cast<long long>(vertices.size());
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (long long i = 0; i < vertex_count; ++i) {
         ::new (static_cast<void*>(shaded + i)) VOut(vertex_shader(vertices[i]));
-        if constexpr (pass_through) {
-            ::new (static_cast<void*>(projected + i)) detail::ProjectedVertex(
-                detail::project_vertex(shaded[i].position, planes, state));
-        }
+        ::new (static_cast<void*>(projected + i))
+            detail::ProjectedVertex(detail::project_vertex(shaded[i].position, planes, state));
     }
 
     // 2.–3. Primitive and raster stages, one batch of consecutive triangles at a time, so that
@@ -413,7 +421,13 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
                     emitter.reset();
                     geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
                     for (const auto& out : emitter.triangles()) {
-                        detail::clip_and_setup(ctx, out, static_cast<std::uint32_t>(p), chunk);
+                        std::array<const detail::ProjectedVertex*, 3> known{};
+                        for (int j = 0; j < 3; ++j) {
+                            for (int i = 0; i < 3; ++i) {
+                                if (detail::same_bits(out[j].position, tri[i].position)) known[j] = &projected[tri_indices[i]];
+                            }
+                        }
+                        detail::clip_and_setup(ctx, out, static_cast<std::uint32_t>(p), chunk, known);
                     }
                 }
             }

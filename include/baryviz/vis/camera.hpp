@@ -26,13 +26,15 @@ struct Camera {
     bool orthographic_window = false; // true for window_camera
 };
 
-Camera fit_camera(const Mesh& mesh, int width, int height);
-
 // The pieces of fit_camera, for cameras that move (the OpenGL viewer's orbit camera).
 struct BoundingSphere {
     glm::dvec3 centre{0.0};  // the bounding box's centre
     double radius = 1.0;     // largest distance of a vertex from it (1 for an empty mesh)
 };
+
+Camera fit_camera(const Mesh& mesh, int width, int height);
+// The same from the mesh's bounding sphere computed beforehand (MeshGeometry::bounds).
+Camera fit_camera(const BoundingSphere& sphere, int width, int height);
 BoundingSphere bounding_sphere(const Mesh& mesh);
 // Distance from the centre at which a sphere of `radius` touches the 45° frustum.
 double fit_distance(double radius);

@@ -5,6 +5,7 @@
 #include "baryviz/geometry/curvature.hpp"
 #include "baryviz/mesh/mesh.hpp"
 #include "baryviz/mesh/topology.hpp"
+#include "baryviz/vis/camera.hpp"
 
 namespace baryviz::vis {
 
@@ -12,6 +13,7 @@ struct MeshGeometry {
     const Mesh* mesh = nullptr;  // the mesh it was built from (not owned)
     MeshTopology topology;
     Curvature curvature;  // mixed areas, edge-based mean curvature (the thesis's §1.8)
+    BoundingSphere bounds;  // what fit_camera frames and the lights are placed around
 };
 
 // Validates the mesh (mesh/mesh.hpp's validate_mesh, InputError on failure) and builds the rest.
