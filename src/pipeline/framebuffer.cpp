@@ -13,6 +13,9 @@ namespace baryviz {
 
 
 Framebuffer::Framebuffer(int width, int height, ColorFormat format)
+    : Framebuffer(width, height, glm::vec4(0.0f), 1.0f, 1, format) {}
+
+Framebuffer::Framebuffer(int width, int height, const glm::vec4& color, float depth, int threads, ColorFormat format)
     : width_(width), height_(height), format_(format) {
     if (width < 1 || height < 1 || width > kMaxFramebufferSide || height > kMaxFramebufferSide ||
         static_cast<long long>(width) * height > kMaxFramebufferPixels) {
@@ -21,11 +24,12 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat format)
     }
     const std::size_t n = static_cast<std::size_t>(width) * height;
     if (format == ColorFormat::rgba8) {
-        color8_.assign(n * 4, 0);
+        color8_.resize(n * 4);
     } else {
-        color32f_.assign(n, glm::vec4(0.0f));
+        color32f_.resize(n);
     }
-    depth_.assign(n, 1.0f);
+    depth_.resize(n);
+    clear(color, depth, threads);
 }
 
 void Framebuffer::clear(const glm::vec4& color, float depth, int threads) {
@@ -54,7 +58,7 @@ glm::vec4 Framebuffer::color(int x, int y) const {
 }
 
 ImageRGBA8 Framebuffer::read_rgba8(int threads) const {
-    ImageRGBA8 image(width_, height_);
+    ImageRGBA8 image = ImageRGBA8::uninitialized(width_, height_);
     read_rgba8(image, threads);
     return image;
 }

@@ -127,8 +127,7 @@ Framebuffer render(const Scene& scene, const RenderMode& mode) {
     PreparedScene p;
     prepare(p, scene);
     validate_scene(p.scene, mode);  // now with the element counts
-    Framebuffer fb(scene.width, scene.height);
-    fb.clear(scene.background, 1.0f, scene.state.threads);
+    Framebuffer fb(scene.width, scene.height, scene.background, 1.0f, scene.state.threads);
     mode.draw(p.scene, scene_camera(p.scene), fb);
     return fb;
 }

@@ -77,7 +77,7 @@ TEST_CASE("png: row 0 is the top row of the file (hand-made RGB PNG)") {
     const ImageRGBA8 image = baryviz::read_png(dir.file("rgb.png"));
     REQUIRE(image.width == 2);
     REQUIRE(image.height == 2);
-    const std::vector<std::uint8_t> expected = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+    const ImageRGBA8::Pixels expected = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
     CHECK(image.pixels == expected);
 }
 
@@ -86,18 +86,18 @@ TEST_CASE("png: grey, grey+alpha and 16-bit files become RGBA8") {
     SUBCASE("grey 8-bit") {
         baryviz::test::write_bytes(dir.file("g.png"), baryviz::test::make_png(3, 1, 8, 0, {0, 0, 128, 255}));
         const ImageRGBA8 image = baryviz::read_png(dir.file("g.png"));
-        const std::vector<std::uint8_t> expected = {0, 0, 0, 255, 128, 128, 128, 255, 255, 255, 255, 255};
+        const ImageRGBA8::Pixels expected = {0, 0, 0, 255, 128, 128, 128, 255, 255, 255, 255, 255};
         CHECK(image.pixels == expected);
     }
     SUBCASE("grey+alpha 8-bit") {
         baryviz::test::write_bytes(dir.file("ga.png"), baryviz::test::make_png(1, 1, 8, 4, {0, 77, 9}));
-        const std::vector<std::uint8_t> expected = {77, 77, 77, 9};
+        const ImageRGBA8::Pixels expected = {77, 77, 77, 9};
         CHECK(baryviz::read_png(dir.file("ga.png")).pixels == expected);
     }
     SUBCASE("RGBA 16-bit keeps the high byte") {
         baryviz::test::write_bytes(dir.file("16.png"),
                                    baryviz::test::make_png(1, 1, 16, 6, {0, 0x12, 0x34, 0xAB, 0xCD, 0x00, 0xFF, 0xFF, 0x00}));
-        const std::vector<std::uint8_t> expected = {0x12, 0xAB, 0x00, 0xFF};
+        const ImageRGBA8::Pixels expected = {0x12, 0xAB, 0x00, 0xFF};
         CHECK(baryviz::read_png(dir.file("16.png")).pixels == expected);
     }
 }

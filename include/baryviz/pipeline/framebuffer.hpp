@@ -7,6 +7,7 @@
 // RGBA8 conversion is OpenGL's unsigned-normalized rule (GL 4.6 §2.3.5.2): each channel is
 // clamped to [0, 1], multiplied by 255 and rounded to the nearest integer (NaN becomes 0).
 #include "baryviz/image/image.hpp"
+#include "baryviz/util/default_init_allocator.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -31,8 +32,13 @@ inline std::uint8_t unorm8_from_float(float c) {
 
 class Framebuffer {
 public:
-    // Throws InputError for a side outside [1, kMaxFramebufferSide].
+    // Throws InputError for a side outside [1, kMaxFramebufferSide]. Cleared to colour 0 and
+    // depth 1.
     Framebuffer(int width, int height, ColorFormat format = ColorFormat::rgba8);
+    // Cleared to `color` and `depth` by `threads` threads (see clear): the memory is written
+    // once, in parallel, instead of zeroed first and then cleared.
+    Framebuffer(int width, int height, const glm::vec4& color, float depth, int threads,
+                ColorFormat format = ColorFormat::rgba8);
 
     int width() const { return width_; }
     int height() const { return height_; }
@@ -68,9 +74,11 @@ private:
 
     int width_, height_;
     ColorFormat format_;
-    std::vector<std::uint8_t> color8_;   // rgba8: 4 bytes a pixel
-    std::vector<glm::vec4> color32f_;    // rgba32f
-    std::vector<float> depth_;
+    template <class T>
+    using Buffer = std::vector<T, DefaultInitAllocator<T>>;  // filled by clear()
+    Buffer<std::uint8_t> color8_;   // rgba8: 4 bytes a pixel
+    Buffer<glm::vec4> color32f_;    // rgba32f
+    Buffer<float> depth_;
 };
 
 
