@@ -4,6 +4,7 @@
 // per-face wedge buffer of non-vertex data, and the uniforms (camera, lights, colour map, range,
 // overlays). Backend-independent: the OpenGL backend uploads the same arrays and uniforms.
 #include "baryviz/vis/scene.hpp"
+#include "baryviz/util/default_init_allocator.hpp"
 #include "baryviz/vis/shaders/surface.hpp"
 
 #include <cstdint>
@@ -12,9 +13,13 @@
 namespace baryviz::vis {
 
 struct ModeInputs {
+    // Filled completely, in parallel, right after allocation: not zeroed first.
+    template <class T>
+    using Buffer = std::vector<T, DefaultInitAllocator<T>>;
+
     glm::mat4 view_projection{1.0f};
-    std::vector<SurfaceVertex> vertices;  // colour = 0.5 + 0.5·normal (interpolate without data)
-    std::vector<std::uint32_t> indices;   // three per triangle, in mesh order
+    Buffer<SurfaceVertex> vertices;     // colour = 0.5 + 0.5·normal (interpolate without data)
+    Buffer<std::uint32_t> indices;      // three per triangle, in mesh order
     bool has_data = false;
     ElementData displayed;                // displayed_data(scene): after --average-to-vertices
     // For edge, halfedge, corner and face data: per face the three wedge values in corner order

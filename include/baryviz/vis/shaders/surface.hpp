@@ -19,14 +19,19 @@
 
 #include <glm/glm.hpp>
 
+#include <type_traits>
+
 namespace baryviz::vis {
 
+// Trivial (no default member values), so that a buffer of them can be allocated without being
+// written twice (ModeInputs::vertices); value-initialize it (SurfaceVertex{}) for zeros.
 struct SurfaceVertex {
-    glm::vec3 position{0.0f};
-    glm::vec3 normal{0.0f};
-    float value = 0.0f;
-    glm::vec3 colour{0.0f};
+    glm::vec3 position;
+    glm::vec3 normal;
+    float value;
+    glm::vec3 colour;
 };
+static_assert(std::is_trivially_default_constructible_v<SurfaceVertex>);
 
 // out vec3 world_position; out vec3 world_normal;
 struct SurfaceVaryings {
