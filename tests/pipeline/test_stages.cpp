@@ -203,6 +203,39 @@ TEST_CASE("quad derivatives of a linear function are exact, on helper lanes too"
     CHECK(checked > 1000);
 }
 
+TEST_CASE("derivatives stay exact beside covered pixels of the same quad that fail the depth test") {
+    // Near strips over every odd column: in each quad of the triangle, lanes 1 and 3 are covered
+    // but occluded. They must still be interpolated for their neighbours' derivatives.
+    const int size = 64;
+    std::vector<glm::vec3> strips;
+    std::vector<std::uint32_t> strip_indices;
+    for (int x = 1; x < size; x += 2) {
+        const auto base = static_cast<std::uint32_t>(strips.size());
+        const float x0 = float(x), x1 = float(x + 1);
+        strips.insert(strips.end(), {{x0, 0.0f, 0.25f}, {x1, 0.0f, 0.25f}, {x1, float(size), 0.25f}, {x0, float(size), 0.25f}});
+        strip_indices.insert(strip_indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+    Framebuffer fb(size, size);
+    RenderState state;
+    state.viewport = {0, 0, size, size};
+    draw(fb, state, test::WindowSpaceVertexShader{float(size), float(size)}, ConstantColorShader{glm::vec4(1.0f)},
+         std::span<const glm::vec3>(strips), std::span<const std::uint32_t>(strip_indices));
+    std::vector<glm::vec4> d(size * size, glm::vec4(-99.0f));
+    std::vector<float> value(size * size, 0.0f);
+    draw(fb, state, LinearVertexShader{float(size)}, DerivativeCapture{size, &d, &value},  // window depth 0.5
+         std::span<const glm::vec3>(kTriangle), std::span<const std::uint32_t>(std::vector<std::uint32_t>{0, 1, 2}));
+    int shaded = 0;
+    for (int p = 0; p < size * size; ++p) {
+        if (d[p].x == -99.0f) continue;
+        const int x = p % size, y = p / size;
+        REQUIRE(x % 2 == 0);  // the occluded columns were not shaded
+        CHECK(value[p] == 2.0f * (x + 0.5f) + 3.0f * (y + 0.5f));
+        CHECK(d[p] == glm::vec4(2.0f, 3.0f, 2.0f, 3.0f));
+        ++shaded;
+    }
+    CHECK(shaded > 500);
+}
+
 TEST_CASE("depth test: less keeps the nearer fragment in either order, always and off keep the last") {
     const int size = 16;
     const std::vector<glm::vec3> v = {{0, 0, 0.25f}, {16, 0, 0.25f}, {0, 16, 0.25f},   // near, red

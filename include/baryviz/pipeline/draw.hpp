@@ -73,8 +73,8 @@ struct SetupTriangle {
     TriangleEdges edges;  // edges.bounds already clipped to the scissor rectangle
     double inv_twice_area;  // 1 / (E_0 + E_1 + E_2)
     std::array<double, 3> inv_w;
-    std::array<float, 3> z;
-    std::array<std::array<float, attribute_count_v<V>>, 3> attributes;
+    AttributePlane z;  // window depth
+    std::array<AttributePlane, attribute_count_v<V>> attributes;  // smooth, then noperspective
     typename V::Flat flat;
     std::uint32_t primitive_id;
 };
@@ -168,11 +168,11 @@ void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const Projec
     t.edges = *edges;
     t.edges.bounds = bounds;
     t.inv_twice_area = 1.0 / static_cast<double>(t.edges.twice_area);
-    for (int i = 0; i < 3; ++i) {
-        t.inv_w[i] = v[i]->inv_w;
-        t.z[i] = v[i]->z;
+    for (int i = 0; i < 3; ++i) t.inv_w[i] = v[i]->inv_w;
+    t.z = attribute_plane(v[0]->z, v[1]->z, v[2]->z);
+    for (std::size_t k = 0; k < attribute_count_v<V>; ++k) {
+        t.attributes[k] = attribute_plane(attributes[0][k], attributes[1][k], attributes[2][k]);
     }
-    t.attributes = attributes;
     t.flat = flat;
     t.primitive_id = primitive_id;
 
@@ -226,16 +226,47 @@ void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<V, 3>& tri,
     }
 }
 
+// Window depth at a sample from its screen-space barycentrics, clamped to [0, 1].
+template <class V>
+float sample_depth(const SetupTriangle<V>& t, double lambda1, double lambda2) {
+    return std::clamp(evaluate(t.z, lambda1, lambda2), 0.0f, 1.0f);
+}
+
+inline bool depth_passes(DepthTest test, float z, float stored) {
+    return test == DepthTest::always || test == DepthTest::off || (test == DepthTest::less && z < stored) ||
+           (test == DepthTest::less_equal && z <= stored);
+}
+
 // Shades the covered lanes (bits of `mask`) of the quad whose lane 0 is pixel (x, y).
+//
+// The early depth test comes first and needs only the window depth, so a quad whose covered
+// lanes all fail it ends before anything is interpolated (an occluded quad costs a few
+// multiplications per lane, not a full interpolation). Nothing is written between that test and
+// the writes at the end, so testing once is the same as testing just before the write.
 template <class V, class FS>
 void shade_quad(const SetupTriangle<V>& t, int x, int y, unsigned mask, Framebuffer& fb, const RenderState& state,
                 const FS& fs, std::array<Fragment<V>, 4>& quad) {
     constexpr bool derivatives = fragment_shader_uses_derivatives<FS>();
     constexpr std::size_t ns = smooth_count_v<V>;
     constexpr std::size_t nn = float_count_v<typename V::NoPerspective>;
+    std::array<float, 4> depth{};
+    unsigned passed = mask;
+    if (state.depth_test != DepthTest::off) {
+        passed = 0;
+        for (int lane = 0; lane < 4; ++lane) {
+            if (!((mask >> lane) & 1u)) continue;
+            const int px = x + (lane & 1), py = y + (lane >> 1);
+            const auto e = edge_values_at_pixel(t.edges, px, py);
+            // The same products as barycentrics_from_edges' screen-space λ_1, λ_2.
+            depth[lane] = sample_depth(t, static_cast<double>(e[1]) * t.inv_twice_area,
+                                       static_cast<double>(e[2]) * t.inv_twice_area);
+            if (depth_passes(state.depth_test, depth[lane], fb.depth(px, py))) passed |= 1u << lane;
+        }
+        if (passed == 0) return;
+    }
     for (int lane = 0; lane < 4; ++lane) {
         const bool covered = (mask >> lane) & 1u;
-        if (!derivatives && !covered) continue;
+        if (!derivatives && !((passed >> lane) & 1u)) continue;
         const int px = x + (lane & 1), py = y + (lane >> 1);
         const SampleBarycentrics b = barycentrics_from_edges(edge_values_at_pixel(t.edges, px, py), t.inv_twice_area, t.inv_w);
         Fragment<V>& f = quad[lane];
@@ -252,7 +283,7 @@ void shade_quad(const SetupTriangle<V>& t, int x, int y, unsigned mask, Framebuf
         f.flat = t.flat;
         f.barycentric = glm::vec3(b.perspective[0], b.perspective[1], b.perspective[2]);
         f.barycentric_noperspective = glm::vec3(b.screen[0], b.screen[1], b.screen[2]);
-        const float z = std::clamp(interpolate_base_plus_delta(t.z[0], t.z[1], t.z[2], b.screen[1], b.screen[2]), 0.0f, 1.0f);
+        const float z = (covered && state.depth_test != DepthTest::off) ? depth[lane] : sample_depth(t, b.screen[1], b.screen[2]);
         f.frag_coord = glm::vec4(static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f, z,
                                  static_cast<float>(b.inv_w));
         f.front_facing = t.edges.counter_clockwise;
@@ -262,20 +293,12 @@ void shade_quad(const SetupTriangle<V>& t, int x, int y, unsigned mask, Framebuf
         f.quad = quad.data();
     }
     for (int lane = 0; lane < 4; ++lane) {
-        if (!((mask >> lane) & 1u)) continue;
+        if (!((passed >> lane) & 1u)) continue;
         const Fragment<V>& f = quad[lane];
         const int px = x + (lane & 1), py = y + (lane >> 1);
-        const float z = f.frag_coord.z;
-        if (state.depth_test != DepthTest::off) {
-            const float stored = fb.depth(px, py);
-            const bool pass = state.depth_test == DepthTest::always ||
-                              (state.depth_test == DepthTest::less && z < stored) ||
-                              (state.depth_test == DepthTest::less_equal && z <= stored);
-            if (!pass) continue;
-        }
         glm::vec4 color(0.0f);
         if (!fs(f, color)) continue;  // discard
-        if (state.depth_test != DepthTest::off && state.depth_write) fb.set_depth(px, py, z);
+        if (state.depth_test != DepthTest::off && state.depth_write) fb.set_depth(px, py, f.frag_coord.z);
         fb.write_color(px, py, color);
     }
 }

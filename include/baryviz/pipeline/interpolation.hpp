@@ -42,18 +42,33 @@ inline SampleBarycentrics barycentrics_from_edges(const std::array<std::int64_t,
     return b;
 }
 
-// a_0 + w_1 (a_1 − a_0) + w_2 (a_2 − a_0), in double, rounded to float.
-inline float interpolate_base_plus_delta(float a0, float a1, float a2, double w1, double w2) {
+// One attribute over a triangle in base-plus-delta form: a_0 and the differences a_1 − a_0,
+// a_2 − a_0, in double. Setup computes them once per triangle; every sample then evaluates
+// the same expression, operation for operation, as interpolate_base_plus_delta.
+struct AttributePlane {
+    double base, delta1, delta2;
+};
+
+inline AttributePlane attribute_plane(float a0, float a1, float a2) {
     const double base = a0;
-    return static_cast<float>(base + w1 * (static_cast<double>(a1) - base) + w2 * (static_cast<double>(a2) - base));
+    return {base, static_cast<double>(a1) - base, static_cast<double>(a2) - base};
 }
 
+// base + w_1·delta1 + w_2·delta2, left to right, rounded once to float.
+inline float evaluate(const AttributePlane& p, double w1, double w2) {
+    return static_cast<float>(p.base + w1 * p.delta1 + w2 * p.delta2);
+}
+
+// a_0 + w_1 (a_1 − a_0) + w_2 (a_2 − a_0), in double, rounded to float.
+inline float interpolate_base_plus_delta(float a0, float a1, float a2, double w1, double w2) {
+    return evaluate(attribute_plane(a0, a1, a2), w1, w2);
+}
+
+// out[k] = planes[first + k] at (w1, w2), for k < count.
 template <std::size_t N>
-void interpolate_attributes(const std::array<std::array<float, N>, 3>& v, double w1, double w2, float* out,
+void interpolate_attributes(const std::array<AttributePlane, N>& planes, double w1, double w2, float* out,
                             std::size_t first, std::size_t count) {
-    for (std::size_t k = first; k < first + count; ++k) {
-        out[k - first] = interpolate_base_plus_delta(v[0][k], v[1][k], v[2][k], w1, w2);
-    }
+    for (std::size_t k = 0; k < count; ++k) out[k] = evaluate(planes[first + k], w1, w2);
 }
 
 }  // namespace baryviz
