@@ -4,6 +4,7 @@
 #include "baryviz/util/error.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -83,6 +84,27 @@ void Framebuffer::read_rgba8(ImageRGBA8& image, int threads) const {
             }
         }
     }
+}
+
+ImageRGBA8 Framebuffer::take_rgba8(int threads) && {
+    if (format_ != ColorFormat::rgba8) return read_rgba8(threads);
+    const int half = height_ / 2;
+    const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4;
+    // Rows y and height − 1 − y swap: each pair by one thread.
+#pragma omp parallel for schedule(static) num_threads(resolve_thread_count(threads))
+    for (int y = 0; y < half; ++y) {
+        std::uint8_t* a = color8_.data() + static_cast<std::size_t>(y) * row_bytes;
+        std::uint8_t* b = color8_.data() + static_cast<std::size_t>(height_ - 1 - y) * row_bytes;
+        std::swap_ranges(a, a + row_bytes, b);
+    }
+    ImageRGBA8 image;
+    image.width = width_;
+    image.height = height_;
+    image.pixels = std::move(color8_);
+    color8_ = {};
+    depth_ = {};
+    width_ = height_ = 0;
+    return image;
 }
 
 std::vector<glm::vec4> Framebuffer::read_float() const {

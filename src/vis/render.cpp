@@ -9,6 +9,7 @@
 #include "baryviz/vis/shaders/debug.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -136,8 +137,8 @@ ImageRGBA8 render_image(const Scene& scene, const RenderMode& mode) {
     validate_scene(scene, mode);
     PreparedScene p;
     prepare(p, scene);
-    const Framebuffer fb = render(p.scene, mode);
-    ImageRGBA8 image = fb.read_rgba8(scene.state.threads);
+    Framebuffer fb = render(p.scene, mode);
+    ImageRGBA8 image = std::move(fb).take_rgba8(scene.state.threads);
     if (!scene.colorbar || !scene.data) return image;
     const ElementData shown = displayed_data(p.scene, *p.scene.geometry);
     const DataColouring colouring = data_colouring(p.scene, shown);

@@ -67,6 +67,10 @@ public:
 
     ImageRGBA8 read_rgba8(int threads = 0) const;            // PNG layout: row 0 at the top
     void read_rgba8(ImageRGBA8& into, int threads = 0) const;  // into an image of this size (no allocation)
+    // The same image as read_rgba8, made from an RGBA8 target's own colour buffer: its rows are
+    // swapped in place and the buffer moved out, so nothing is allocated or copied. The
+    // framebuffer is left empty (0 × 0 pixels is not valid: only destroy or assign it).
+    ImageRGBA8 take_rgba8(int threads = 0) &&;
     std::vector<glm::vec4> read_float() const;  // PNG layout; raw values of an RGBA32F target
 
 private:
