@@ -75,13 +75,13 @@ TEST_CASE("a ground plane crossing the near plane and reaching behind the camera
     int robust = 0;
     for (int y = 0; y < size; ++y) {
         for (int x = 0; x < size; ++x) {
-            glm::dvec3 p;
+            glm::dvec3 p(0.0);
             const bool h = hit(x + 0.5, y + 0.5, p);
             // Only judge pixels whose neighbourhood (±1 px) agrees: edges move by snapping.
             bool robust_pixel = true;
             for (int dy = -1; dy <= 1; ++dy) {
                 for (int dx = -1; dx <= 1; ++dx) {
-                    glm::dvec3 q;
+                    glm::dvec3 q(0.0);
                     if (hit(x + 0.5 + dx, y + 0.5 + dy, q) != h) robust_pixel = false;
                 }
             }
