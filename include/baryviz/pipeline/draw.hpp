@@ -10,13 +10,13 @@
 //                          every bin is the submission order;
 //   3. raster stage    -- tiles in parallel (OpenMP); within a tile the chunks' bins are
 //                          walked in order, so triangles hit each pixel in submission order.
-//   Stages 2 and 3 run once per batch of consecutive triangles (kBatchChunks chunks), batch
-//   after batch, so their memory is bounded by one batch whatever the mesh size (as llvmpipe
-//   flushes its scene when its bins fill up). All working memory is reused from draw to draw
-//   (draw_scratch.hpp).
 //                          Rows are walked bottom to top, each row's span solved exactly from
 //                          the edge functions (raster.hpp), and fragments are shaded in 2×2
 //                          quads with helper lanes (shader.hpp).
+//
+// Stages 2 and 3 run once per batch of consecutive triangles (kBatchChunks chunks), batch after
+// batch, so their memory is bounded by one batch whatever the mesh size (as llvmpipe flushes its
+// scene when its bins fill up). All working memory is reused from draw to draw (draw_scratch.hpp).
 //
 // Depth: fragment shaders here cannot write depth, so the depth test always runs EARLY, before
 // the fragment shader (an occluded fragment is never shaded); depth and colour are written
