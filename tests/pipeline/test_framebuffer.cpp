@@ -3,6 +3,12 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
 using namespace baryviz;
 
 namespace {
@@ -46,5 +52,34 @@ TEST_CASE("take_rgba8 gives exactly read_rgba8's image (rows flipped), odd and e
         CHECK(taken.width == w);
         CHECK(taken.height == h);
         CHECK(taken.pixels == read.pixels);
+    }
+}
+
+TEST_CASE("the four-channel unorm8 conversion equals the one-channel rule for every kind of float") {
+    std::vector<float> values = {0.0f, -0.0f, 1.0f, -1.0f, 0.5f, 1.0f / 510.0f, 0.99999994f, 1.0000001f, 255.0f,
+                                 std::numeric_limits<float>::denorm_min(), -std::numeric_limits<float>::denorm_min(),
+                                 std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                                 std::numeric_limits<float>::quiet_NaN(), -std::numeric_limits<float>::quiet_NaN()};
+    for (int k = 0; k <= 255; ++k) {  // the rounding boundaries (k + 1/2) / 255 and their neighbours
+        const float edge = (static_cast<float>(k) + 0.5f) / 255.0f;
+        values.insert(values.end(), {edge, std::nextafter(edge, 0.0f), std::nextafter(edge, 1.0f)});
+    }
+    std::mt19937 rng(9);
+    for (int i = 0; i < 20000; ++i) {  // random bit patterns: every exponent, NaN payloads included
+        const std::uint32_t bits = rng();
+        float f;
+        std::memcpy(&f, &bits, sizeof f);
+        values.push_back(f);
+    }
+    std::uniform_real_distribution<float> unit(-0.1f, 1.1f);
+    for (int i = 0; i < 20000; ++i) values.push_back(unit(rng));
+    for (std::size_t i = 0; i + 3 < values.size(); ++i) {
+        const glm::vec4 c(values[i], values[i + 1], values[i + 2], values[i + 3]);
+        std::uint8_t got[4];
+        unorm8x4_from_float(c, got);
+        for (int ch = 0; ch < 4; ++ch) {
+            CAPTURE(c[ch]);
+            REQUIRE(got[ch] == unorm8_from_float(c[ch]));
+        }
     }
 }

@@ -10,7 +10,12 @@
 #include "baryviz/util/default_init_allocator.hpp"
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include <glm/vec4.hpp>
 
@@ -28,6 +33,26 @@ inline std::uint8_t unorm8_from_float(float c) {
     if (!(c > 0.0f)) return 0;  // also NaN
     if (c >= 1.0f) return 255;
     return static_cast<std::uint8_t>(static_cast<int>(c * 255.0f + 0.5f));
+}
+
+// unorm8_from_float on the four channels of a pixel. With SSE2 (every x86-64) the four are
+// converted together: max(c, 0) (MAXPS gives its second operand, 0, for NaN and for ±0),
+// min(·, 1), ×255, +½, truncation -- for every input the same steps and the same result as the
+// scalar function (tests/pipeline/test_framebuffer.cpp checks special values and random floats).
+inline void unorm8x4_from_float(const glm::vec4& c, std::uint8_t* out) {
+#if defined(__SSE2__)
+    const __m128 v = _mm_set_ps(c.a, c.b, c.g, c.r);
+    const __m128 clamped = _mm_min_ps(_mm_max_ps(v, _mm_setzero_ps()), _mm_set1_ps(1.0f));
+    const __m128i i = _mm_cvttps_epi32(_mm_add_ps(_mm_mul_ps(clamped, _mm_set1_ps(255.0f)), _mm_set1_ps(0.5f)));
+    const __m128i bytes = _mm_packus_epi16(_mm_packs_epi32(i, i), _mm_setzero_si128());
+    const int packed = _mm_cvtsi128_si32(bytes);
+    std::memcpy(out, &packed, 4);
+#else
+    out[0] = unorm8_from_float(c.r);
+    out[1] = unorm8_from_float(c.g);
+    out[2] = unorm8_from_float(c.b);
+    out[3] = unorm8_from_float(c.a);
+#endif
 }
 
 class Framebuffer {
@@ -54,11 +79,7 @@ public:
     void write_color(int x, int y, const glm::vec4& color) {
         const std::size_t i = index(x, y);
         if (format_ == ColorFormat::rgba8) {
-            std::uint8_t* p = &color8_[i * 4];
-            p[0] = unorm8_from_float(color.r);
-            p[1] = unorm8_from_float(color.g);
-            p[2] = unorm8_from_float(color.b);
-            p[3] = unorm8_from_float(color.a);
+            unorm8x4_from_float(color, &color8_[i * 4]);
         } else {
             color32f_[i] = color;
         }
