@@ -47,10 +47,6 @@ public:
     }
     std::size_t size() const { return size_; }
     void clear() { size_ = 0; }
-    void release() {
-        storage_ = {};
-        size_ = 0;
-    }
 
 private:
     template <class T>
