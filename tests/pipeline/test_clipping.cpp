@@ -33,11 +33,11 @@ struct UvCapture {
     static constexpr bool uses_derivatives = false;
     int width;
     std::vector<glm::vec3>* out;  // (u, v, covered)
-    bool operator()(const Fragment<UvVertex>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<UvVertex>& f, glm::vec4& color) const {
         const std::size_t i = static_cast<std::size_t>(f.frag_coord.y) * width + static_cast<std::size_t>(f.frag_coord.x);
         (*out)[i] = glm::vec3(f.smooth.uv, (*out)[i].z + 1.0f);
         color = glm::vec4(1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

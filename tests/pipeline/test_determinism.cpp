@@ -34,13 +34,13 @@ struct SceneVertexShader {
 
 // Uses derivatives (a wireframe-like darkening near edges) so helper lanes matter too.
 struct SceneFragmentShader {
-    bool operator()(const Fragment<ShadedVertex>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<ShadedVertex>& f, glm::vec4& color) const {
         auto bary = [](const Fragment<ShadedVertex>& g) { return g.barycentric; };
         const glm::vec3 width = fwidth(f, bary);
         const glm::vec3 edge = f.barycentric / glm::max(width, glm::vec3(1e-6f));
         const float line = glm::clamp(std::min({edge.x, edge.y, edge.z}), 0.0f, 1.0f);
         color = glm::vec4(f.smooth.color * line, 1.0f) + glm::vec4(f.smooth.uv.x * 0.01f, 0.0f, 0.0f, 0.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

@@ -15,12 +15,12 @@ struct BarycentricCapture {
     int width;
     std::vector<glm::dvec3>* screen;
     std::vector<glm::dvec3>* perspective;
-    bool operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
         const std::size_t i = static_cast<std::size_t>(f.frag_coord.y) * width + static_cast<std::size_t>(f.frag_coord.x);
         (*screen)[i] = glm::dvec3(f.barycentric_noperspective);
         (*perspective)[i] = glm::dvec3(f.barycentric);
         color = glm::vec4(f.barycentric, 1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 
@@ -55,12 +55,12 @@ struct WorldCapture {
     int width;
     std::vector<glm::vec4>* smooth;
     std::vector<float>* flat;
-    bool operator()(const Fragment<WorldVertex>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<WorldVertex>& f, glm::vec4& color) const {
         const std::size_t i = static_cast<std::size_t>(f.frag_coord.y) * width + static_cast<std::size_t>(f.frag_coord.x);
         (*smooth)[i] = glm::vec4(f.smooth.world, 1.0f);
         (*flat)[i] = f.flat.tag;
         color = glm::vec4(1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

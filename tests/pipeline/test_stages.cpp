@@ -79,7 +79,7 @@ struct WedgeGeometryShader {  // listing 3
 
 struct MaxDiagramFragmentShader {  // listing 4
     static constexpr bool uses_derivatives = false;
-    bool operator()(const Fragment<WedgeVertex>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<WedgeVertex>& f, glm::vec4& color) const {
         const glm::vec3& c = f.smooth.coords;
         const auto& w = f.flat.wedge_color;
         if (c[0] > c[1]) {
@@ -87,7 +87,7 @@ struct MaxDiagramFragmentShader {  // listing 4
         } else {
             color = c[1] > c[2] ? w[1] : w[2];
         }
-        return true;
+        return FragmentResult::keep;
     }
 };
 
@@ -111,22 +111,22 @@ struct DerivativeCapture {
     int width;
     std::vector<glm::vec4>* out;  // (dFdx, dFdy, dFdxCoarse, dFdyCoarse)
     std::vector<float>* value;
-    bool operator()(const Fragment<LinearVertex>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<LinearVertex>& f, glm::vec4& color) const {
         auto v = [](const Fragment<LinearVertex>& g) { return g.noperspective.f; };
         const std::size_t i = static_cast<std::size_t>(f.frag_coord.y) * width + static_cast<std::size_t>(f.frag_coord.x);
         (*out)[i] = glm::vec4(dFdx(f, v), dFdy(f, v), dFdxCoarse(f, v), dFdyCoarse(f, v));
         (*value)[i] = f.noperspective.f;
         color = glm::vec4(fwidth(f, v) / 5.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 
 struct ConstantColorShader {
     static constexpr bool uses_derivatives = false;
     glm::vec4 color;
-    bool operator()(const Fragment<ShaderVertex<>>&, glm::vec4& out) const {
+    FragmentResult operator()(const Fragment<ShaderVertex<>>&, glm::vec4& out) const {
         out = color;
-        return true;
+        return FragmentResult::keep;
     }
 };
 
@@ -307,10 +307,10 @@ struct FacingCapture {
     static constexpr bool uses_derivatives = false;
     int* front;
     int* back;
-    bool operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
         (f.front_facing ? *front : *back) += 1;
         color = glm::vec4(1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 
@@ -318,10 +318,11 @@ struct FacingCapture {
 struct DiscardingShader {
     static constexpr bool uses_derivatives = false;
     int* invocations;
-    bool operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
         *invocations += 1;
         color = glm::vec4(0, 0, 1, 1);
-        return (static_cast<int>(f.frag_coord.x) % 2) == 0;
+        if (static_cast<int>(f.frag_coord.x) % 2 != 0) return FragmentResult::discard;
+        return FragmentResult::keep;
     }
 };
 

@@ -28,12 +28,12 @@ struct CountingFragmentShader {
     int width;
     std::vector<int>* counts;
     std::vector<int>* last_id;
-    bool operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
         const int x = static_cast<int>(f.frag_coord.x), y = static_cast<int>(f.frag_coord.y);
         (*counts)[static_cast<std::size_t>(y) * width + x] += 1;
         (*last_id)[static_cast<std::size_t>(y) * width + x] = static_cast<int>(f.primitive_id);
         color = glm::vec4(1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

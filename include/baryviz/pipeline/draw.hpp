@@ -297,7 +297,7 @@ void shade_quad(const SetupTriangle<V>& t, int x, int y, unsigned mask, Framebuf
         const Fragment<V>& f = quad[lane];
         const int px = x + (lane & 1), py = y + (lane >> 1);
         glm::vec4 color(0.0f);
-        if (!fs(f, color)) continue;  // discard
+        if (fs(f, color) == FragmentResult::discard) continue;
         if (state.depth_test != DepthTest::off && state.depth_write) fb.set_depth(px, py, f.frag_coord.z);
         fb.write_color(px, py, color);
     }

@@ -15,8 +15,8 @@
 //                       std::uint32_t primitive_id, Emitter<Output>& out) const;
 //   };
 //   struct MyFragmentShader {                     // GLSL: the fragment shader
-//       bool operator()(const Fragment<MyGeometryShader::Output>& in, glm::vec4& color) const;
-//   };                                            //   return false = `discard`
+//       FragmentResult operator()(const Fragment<MyGeometryShader::Output>& in, glm::vec4& color) const;
+//   };                                            //   keep, or discard (GLSL's `discard`)
 //
 // Varyings come in three blocks, one per GLSL interpolation qualifier:
 //   * `smooth`        -- perspective-correct (GLSL's default);
@@ -28,6 +28,7 @@
 // `flat` may be any trivially copyable type. Use `None` for an unused block.
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
@@ -65,6 +66,12 @@ struct ShaderVertex {
     [[no_unique_address]] NoPerspective noperspective{};
     [[no_unique_address]] Flat flat{};
 };
+
+// What a fragment shader returns: `keep` where GLSL's shader returns normally (its colour is
+// written, and its depth when the depth test and depth writes are on), `discard` for GLSL's
+// `discard` statement (nothing is written, neither colour nor depth). An enum, not a bool,
+// because renderers disagree on what `false` means: "not kept" or "no discard flag".
+enum class FragmentResult : std::uint8_t { keep, discard };
 
 // What a fragment shader receives for one fragment (GLSL's built-in inputs plus the varyings).
 // Fragments are shaded in 2×2 quads; `quad` points at the four fragments of this one's quad
@@ -181,9 +188,11 @@ template <class GS, class In>
 concept GeometryShader =
     requires(const GS& gs, const std::array<In, 3>& tri, Emitter<typename GS::Output>& out) { gs(tri, 0u, out); };
 
+// The fragment stage returns exactly FragmentResult: a functor returning bool (or anything that
+// converts to it) is rejected, not reinterpreted.
 template <class FS, class Vertex>
 concept FragmentShader = requires(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color) {
-    { fs(f, color) } -> std::convertible_to<bool>;
+    { fs(f, color) } -> std::same_as<FragmentResult>;  // return FragmentResult::keep or ::discard, not a bool
 };
 
 // A fragment shader may declare `static constexpr bool uses_derivatives = false;` to skip

@@ -37,7 +37,7 @@ struct CurvatureVertexShader {
 struct CurvatureConstantFragmentShader {
     DataUniforms u;
     bool per_corner_data = false;  // corner data: triangle edges are region borders too
-    bool operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
+    FragmentResult operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
         const glm::vec3& coords = f.smooth.coords;
         const int corner = max_diagram_corner(coords);  // listing 4
         const int other = runner_up_corner(coords, corner);
@@ -45,7 +45,7 @@ struct CurvatureConstantFragmentShader {
         const glm::vec3 neighbour = u.colour_of(f.flat.value[other]);
         out = glm::vec4(finish_region(f, u, colour, neighbour, region_border_distance(f, corner, other), per_corner_data),
                         1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

@@ -26,9 +26,9 @@ struct PositionVertexShader {
 
 struct BarycentricFragmentShader {
     static constexpr bool uses_derivatives = false;
-    bool operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
         color = glm::vec4(f.barycentric, 1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 
@@ -42,17 +42,17 @@ inline glm::vec4 encode_primitive_id(std::uint32_t id) {
 
 struct PrimitiveIdFragmentShader {
     static constexpr bool uses_derivatives = false;
-    bool operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
         color = encode_primitive_id(f.primitive_id);
-        return true;
+        return FragmentResult::keep;
     }
 };
 
 struct DepthFragmentShader {
     static constexpr bool uses_derivatives = false;
-    bool operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
+    FragmentResult operator()(const Fragment<ShaderVertex<>>& f, glm::vec4& color) const {
         color = glm::vec4(glm::vec3(f.frag_coord.z), 1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

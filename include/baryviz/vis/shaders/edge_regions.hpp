@@ -17,7 +17,7 @@ namespace baryviz::vis {
 struct EdgeRegionsFragmentShader {
     DataUniforms u;
     bool per_halfedge_data = false;  // halfedge data: triangle edges are region borders too
-    bool operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
+    FragmentResult operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
         const glm::vec3& coords = f.smooth.coords;
         const int side = min_coordinate_corner(coords);
         const int other = second_smallest_corner(coords, side);
@@ -26,7 +26,7 @@ struct EdgeRegionsFragmentShader {
         // The border is where the two smallest coordinates are equal.
         const float border = region_border_distance(f, other, side);
         out = glm::vec4(finish_region(f, u, colour, neighbour, border, per_halfedge_data), 1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

@@ -10,13 +10,13 @@ namespace baryviz::vis {
 
 struct FaceFlatFragmentShader {
     DataUniforms u;
-    bool operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
+    FragmentResult operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
         glm::vec3 colour = u.shade(u.colour_of(f.flat.value[0]), f.smooth.world_position, f.smooth.world_normal);
         if (u.overlay.borders) {
             colour = mix3(colour, u.overlay.border_colour, line_coverage(triangle_edge_distance(f), u.overlay.border_width));
         }
         out = glm::vec4(apply_wireframe(f, u.overlay, colour), 1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

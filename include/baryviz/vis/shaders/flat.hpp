@@ -52,9 +52,9 @@ struct FlatGeometryShader {
 
 struct FlatFragmentShader {
     OverlayUniforms overlay;
-    bool operator()(const Fragment<FlatVertex>& f, glm::vec4& out) const {
+    FragmentResult operator()(const Fragment<FlatVertex>& f, glm::vec4& out) const {
         out = glm::vec4(apply_wireframe(f, overlay, f.flat.colour), 1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

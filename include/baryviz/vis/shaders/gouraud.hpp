@@ -26,9 +26,9 @@ struct GouraudVertexShader {
 
 struct GouraudFragmentShader {
     OverlayUniforms overlay;
-    bool operator()(const Fragment<GouraudVertex>& f, glm::vec4& out) const {
+    FragmentResult operator()(const Fragment<GouraudVertex>& f, glm::vec4& out) const {
         out = glm::vec4(apply_wireframe(f, overlay, f.smooth.colour), 1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

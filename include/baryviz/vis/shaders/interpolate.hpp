@@ -63,7 +63,7 @@ inline float interpolated_value(const Fragment<InterpolateVertex>& f) {
 struct InterpolateFragmentShader {
     DataUniforms u;
     InterpolateSource source = InterpolateSource::value;
-    bool operator()(const Fragment<InterpolateVertex>& f, glm::vec4& out) const {
+    FragmentResult operator()(const Fragment<InterpolateVertex>& f, glm::vec4& out) const {
         const float value = interpolated_value(f);
         glm::vec3 colour = source == InterpolateSource::value ? u.colour_of(value) : f.smooth.colour;
         colour = u.shade(colour, f.smooth.world_position, f.smooth.world_normal);
@@ -72,7 +72,7 @@ struct InterpolateFragmentShader {
             colour = mix3(colour, u.overlay.isoline_colour, iso * u.overlay.isoline_opacity);
         }
         out = glm::vec4(apply_wireframe(f, u.overlay, colour), 1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

@@ -27,7 +27,7 @@ inline int listing1_corner(const glm::vec3& coords) {
 
 struct MaxDiagramFragmentShader {
     DataUniforms u;
-    bool operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
+    FragmentResult operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
         const glm::vec3& coords = f.smooth.coords;
         const int corner = listing1_corner(coords);
         const int other = runner_up_corner(coords, corner);
@@ -35,7 +35,7 @@ struct MaxDiagramFragmentShader {
         const glm::vec3 colour =
             finish_region(f, u, max_diagram_colour(corner), max_diagram_colour(other), border, true);
         out = glm::vec4(colour, 1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

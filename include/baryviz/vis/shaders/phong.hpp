@@ -24,10 +24,10 @@ struct PhongVertexShader {
 struct PhongFragmentShader {
     PhongUniforms phong;
     OverlayUniforms overlay;
-    bool operator()(const Fragment<PhongVertex>& f, glm::vec4& out) const {
+    FragmentResult operator()(const Fragment<PhongVertex>& f, glm::vec4& out) const {
         const glm::vec3 colour = phong_intensity(phong, f.smooth.world_position, f.smooth.world_normal);
         out = glm::vec4(apply_wireframe(f, overlay, colour), 1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 

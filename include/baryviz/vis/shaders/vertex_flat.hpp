@@ -32,7 +32,7 @@ struct VertexFlatVertexShader {
 
 struct VertexFlatFragmentShader {
     OverlayUniforms overlay;
-    bool operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
+    FragmentResult operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
         const glm::vec3& coords = f.smooth.coords;
         const int corner = max_diagram_corner(coords);  // listing 4
         glm::vec3 colour = f.flat.colour[corner];
@@ -41,7 +41,7 @@ struct VertexFlatFragmentShader {
         if (overlay.antialias) colour = mix3(f.flat.colour[other], colour, region_weight(border));
         if (overlay.borders) colour = mix3(colour, overlay.border_colour, line_coverage(border, overlay.border_width));
         out = glm::vec4(apply_wireframe(f, overlay, colour), 1.0f);
-        return true;
+        return FragmentResult::keep;
     }
 };
 
