@@ -1,89 +1,84 @@
-cmake_minimum_required(VERSION 3.20)
-project(baryviz VERSION 0.1.0 LANGUAGES CXX)
+cmake_minimum_required(VERSION 3.21)
+project(baryviz VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "A bit-reproducible CPU reference rasterizer and barycentric mesh data visualization")
 
-# --- Determinism rules for the reference path (README, "Determinism") -------------------------
-# No -ffast-math, no FMA contraction, no -march=native: every float operation that decides a
-# pixel is the IEEE-754 operation written in the source, so GCC and Clang, -O0 and -O3 agree.
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
-add_compile_options(-ffp-contract=off -fno-fast-math -Wall -Wextra)
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
-  # SSE2 arithmetic, never x87 extended precision.
-  add_compile_options(-msse2 -mfpmath=sse)
-endif()
+# baryviz is a library first: everything below is attached to targets, so a project that uses it
+# through find_package(baryviz), add_subdirectory or FetchContent gets exactly the settings its
+# correctness depends on (README, "Use it as a library") and nothing else of ours.
 
-option(BARYVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-if(BARYVIZ_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+# --- What to build --------------------------------------------------------------------------
+# Tests and the CLI are built by default only when baryviz is the top-level project.
+option(BARYVIZ_BUILD_CLI "Build the baryviz command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(BARYVIZ_BUILD_TESTS "Build the test suite (needs doctest and the CLI)" ${PROJECT_IS_TOP_LEVEL})
+option(BARYVIZ_INSTALL "Generate the install rules (headers, libraries, CMake package, pkg-config)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(BARYVIZ_OPENMP "Run the parallel stages with OpenMP (pixels are identical without it)" ON)
+option(BARYVIZ_SANITIZE "Build baryviz's own targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# BARYVIZ_OPENGL=AUTO (default) builds the OpenGL backend when libepoxy (the GL and EGL function
+# loader), EGL and GLFW are found with pkg-config; ON requires them (so does AUTO when the
+# environment has BARYVIZ_REQUIRE_GL=1, as .ci/run sets); OFF leaves it out. Everything else
+# builds and passes without it.
+set(BARYVIZ_OPENGL AUTO CACHE STRING "OpenGL backend: AUTO (when libepoxy, EGL and GLFW are found), ON or OFF")
+set_property(CACHE BARYVIZ_OPENGL PROPERTY STRINGS AUTO ON OFF)
 
-option(BARYVIZ_OPENMP "Rasterize tiles in parallel with OpenMP (pixels are identical without it)" ON)
+# A default build type for our own build tree only, never forced into a parent project's cache.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type")
+endif()
 
 # --- Dependencies: Debian packages only (README, "Dependencies") ------------------------------
 find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# Prefixed names, so they never collide with the same packages found by a parent project; the
+# installed package config (cmake/baryvizConfig.cmake.in) makes the same targets again.
+pkg_check_modules(baryviz_stb REQUIRED IMPORTED_TARGET stb)
+set(BARYVIZ_WITH_OPENMP OFF)
 if(BARYVIZ_OPENMP)
-  find_package(OpenMP)
+  find_package(OpenMP COMPONENTS CXX)
+  if(OpenMP_CXX_FOUND)
+    set(BARYVIZ_WITH_OPENMP ON)
+  endif()
 endif()
+
+include(GNUInstallDirs)
+include(cmake/baryviz_targets.cmake)
 
 # --- Libraries --------------------------------------------------------------------------------
-# One static library per part (src/<part>/*.cpp); the pipeline core knows nothing of meshes,
-# curvature or OpenGL. A part with no .cpp yet (header-only so far) is an INTERFACE library.
-function(baryviz_add_part target)
-  cmake_parse_arguments(PART "" "" "DIRS;PUBLIC;PRIVATE" ${ARGN})
-  set(sources)
-  foreach(dir ${PART_DIRS})
-    file(GLOB found CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${dir}/*.cpp)
-    list(APPEND sources ${found})
-  endforeach()
-  if(sources)
-    add_library(${target} STATIC ${sources})
-    target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR}/include)
-    target_link_libraries(${target} PUBLIC ${PART_PUBLIC} PRIVATE ${PART_PRIVATE})
-  else()
-    add_library(${target} INTERFACE)
-    target_include_directories(${target} INTERFACE ${PROJECT_SOURCE_DIR}/include)
-    target_link_libraries(${target} INTERFACE ${PART_PUBLIC} ${PART_PRIVATE})
-  endif()
-endfunction()
+# The floating-point rules of the reference path, as a usage requirement (README, "Determinism"):
+# draw<> and the shaders are templates compiled in the user's own files, so every translation
+# unit that links baryviz gets C++20 and no FMA contraction, no -ffast-math, SSE2 arithmetic.
+add_library(baryviz_determinism INTERFACE)
+target_compile_features(baryviz_determinism INTERFACE cxx_std_20)
+target_compile_options(baryviz_determinism INTERFACE
+  $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off;-fno-fast-math>)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
+  # SSE2 arithmetic, never x87 extended precision (the default on x86-64; needed on 32-bit x86).
+  target_compile_options(baryviz_determinism INTERFACE
+    $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-msse2;-mfpmath=sse>)
+endif()
+baryviz_export_name(baryviz_determinism determinism)
 
 set(BARYVIZ_OPENMP_TARGET)
-if(OpenMP_CXX_FOUND)
+if(BARYVIZ_WITH_OPENMP)
   set(BARYVIZ_OPENMP_TARGET OpenMP::OpenMP_CXX)
-  add_compile_definitions(BARYVIZ_HAVE_OPENMP=1)
 endif()
-
-baryviz_add_part(baryviz_util DIRS util)
-baryviz_add_part(baryviz_pipeline DIRS pipeline PUBLIC baryviz_util glm::glm ${BARYVIZ_OPENMP_TARGET})
-baryviz_add_part(baryviz_image DIRS image PUBLIC baryviz_util PRIVATE PkgConfig::STB)
-baryviz_add_part(baryviz_mesh DIRS mesh geometry PUBLIC baryviz_util glm::glm ${BARYVIZ_OPENMP_TARGET}
+# One library per part (src/<part>/*.cpp, headers in include/baryviz/<part>/); the pipeline core
+# knows nothing of meshes, curvature or OpenGL.
+baryviz_add_part(baryviz_util EXPORT util DIRS util PUBLIC baryviz_determinism ${BARYVIZ_OPENMP_TARGET})
+baryviz_add_part(baryviz_pipeline EXPORT pipeline DIRS pipeline PUBLIC baryviz_util glm::glm)
+baryviz_add_part(baryviz_image EXPORT image DIRS image PUBLIC baryviz_util PRIVATE PkgConfig::baryviz_stb)
+baryviz_add_part(baryviz_mesh EXPORT mesh DIRS mesh geometry PUBLIC baryviz_util glm::glm
                  PRIVATE tinyobjloader::tinyobjloader_double)
-baryviz_add_part(baryviz_vis DIRS vis PUBLIC baryviz_pipeline baryviz_mesh baryviz_image)
-# --- The command-line tool --------------------------------------------------------------------
-file(GLOB BARYVIZ_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(baryviz ${BARYVIZ_CLI_SOURCES})
-target_link_libraries(baryviz PRIVATE baryviz_vis)
+baryviz_add_part(baryviz_vis EXPORT vis DIRS vis PUBLIC baryviz_pipeline baryviz_mesh baryviz_image)
 
-# --- The OpenGL backend (issue 5): optional -------------------------------------------------
-# BARYVIZ_OPENGL=AUTO (default) builds it when libepoxy (the GL and EGL function loader), EGL and
-# GLFW are found with pkg-config; ON requires them (so does AUTO when the environment has
-# BARYVIZ_REQUIRE_GL=1, as .ci/run sets); OFF leaves it out. Everything else builds and passes
-# without it; the CLI's GL pieces are behind BARYVIZ_HAVE_OPENGL (set by baryviz_gl).
-set(BARYVIZ_OPENGL AUTO CACHE STRING "OpenGL backend: AUTO (when libepoxy, EGL and GLFW are found), ON or OFF")
-set_property(CACHE BARYVIZ_OPENGL PROPERTY STRINGS AUTO ON OFF)
+# --- The OpenGL backend: optional -------------------------------------------------------------
 set(BARYVIZ_HAVE_OPENGL OFF)
 if(BARYVIZ_OPENGL STREQUAL "AUTO" OR BARYVIZ_OPENGL)
-  pkg_check_modules(EPOXY IMPORTED_TARGET epoxy)
-  pkg_check_modules(EGL IMPORTED_TARGET egl)
-  pkg_check_modules(GLFW IMPORTED_TARGET glfw3)
-  if(EPOXY_FOUND AND EGL_FOUND AND GLFW_FOUND)
+  pkg_check_modules(baryviz_epoxy IMPORTED_TARGET epoxy)
+  pkg_check_modules(baryviz_egl IMPORTED_TARGET egl)
+  pkg_check_modules(baryviz_glfw IMPORTED_TARGET glfw3)
+  if(baryviz_epoxy_FOUND AND baryviz_egl_FOUND AND baryviz_glfw_FOUND)
     set(BARYVIZ_HAVE_OPENGL ON)
   elseif(NOT BARYVIZ_OPENGL STREQUAL "AUTO" OR "$ENV{BARYVIZ_REQUIRE_GL}" STREQUAL "1")  # CI: .ci/run
     message(FATAL_ERROR "BARYVIZ_OPENGL=${BARYVIZ_OPENGL} but libepoxy, EGL or GLFW was not found "
@@ -93,11 +88,31 @@ endif()
 message(STATUS "baryviz OpenGL backend: ${BARYVIZ_HAVE_OPENGL}")
 if(BARYVIZ_HAVE_OPENGL)
   add_subdirectory(src/gl)
-  target_link_libraries(baryviz PRIVATE baryviz_gl)
+endif()
+
+# baryviz::baryviz: every library this build has.
+add_library(baryviz_all INTERFACE)
+target_link_libraries(baryviz_all INTERFACE baryviz_vis $<$<BOOL:${BARYVIZ_HAVE_OPENGL}>:baryviz_gl>)
+baryviz_export_name(baryviz_all baryviz)
+
+# --- The command-line tool --------------------------------------------------------------------
+if(BARYVIZ_BUILD_CLI OR BARYVIZ_BUILD_TESTS)
+  file(GLOB BARYVIZ_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+  add_executable(baryviz ${BARYVIZ_CLI_SOURCES})
+  baryviz_target_settings(baryviz)
+  target_link_libraries(baryviz PRIVATE baryviz_vis $<$<BOOL:${BARYVIZ_HAVE_OPENGL}>:baryviz_gl>)
+  baryviz_export_name(baryviz cli)
 endif()
 
 # --- Tests ------------------------------------------------------------------------------------
-include(CTest)
-if(BUILD_TESTING)
-  add_subdirectory(tests)
+if(BARYVIZ_BUILD_TESTS)
+  include(CTest)
+  if(BUILD_TESTING)
+    add_subdirectory(tests)
+  endif()
+endif()
+
+# --- Install: headers, libraries, the CLI, the CMake package and pkg-config files -------------
+if(BARYVIZ_INSTALL)
+  include(cmake/baryviz_install.cmake)
 endif()

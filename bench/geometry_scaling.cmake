@@ -4,6 +4,5 @@
 # or from the top-level CMakeLists.txt, after the libraries:
 #   include(bench/geometry_scaling.cmake)
 add_executable(baryviz_bench_geometry ${CMAKE_CURRENT_LIST_DIR}/geometry_scaling.cpp)
-target_compile_features(baryviz_bench_geometry PRIVATE cxx_std_20)
-target_compile_options(baryviz_bench_geometry PRIVATE -ffp-contract=off -fno-fast-math -Wall -Wextra)
-target_link_libraries(baryviz_bench_geometry PRIVATE baryviz_mesh)
+target_compile_options(baryviz_bench_geometry PRIVATE -Wall -Wextra)
+target_link_libraries(baryviz_bench_geometry PRIVATE baryviz::mesh)

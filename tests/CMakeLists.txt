@@ -6,6 +6,7 @@ include(doctest)
 # summary counts real tests and `ctest -L mesh` runs one part.
 add_library(baryviz_test_main OBJECT test_main.cpp)
 target_link_libraries(baryviz_test_main PUBLIC doctest::doctest)
+baryviz_target_settings(baryviz_test_main)
 
 function(baryviz_add_test_part part)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp)
@@ -14,6 +15,7 @@ function(baryviz_add_test_part part)
   endif()
   add_executable(baryviz_tests_${part} ${sources} $<TARGET_OBJECTS:baryviz_test_main>)
   target_link_libraries(baryviz_tests_${part} PRIVATE ${ARGN} doctest::doctest)
+  baryviz_target_settings(baryviz_tests_${part})
   target_include_directories(baryviz_tests_${part} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(baryviz_tests_${part} PRIVATE
     BARYVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -25,6 +27,12 @@ function(baryviz_add_test_part part)
 endfunction()
 
 baryviz_add_test_part(pipeline baryviz_pipeline baryviz_image)
+# One file of the pipeline tests is compiled as a careless user's would be: fused multiply-adds
+# on (source options come after the usage requirements, so they win), optimised so they are used.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(pipeline/contracted_draw.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma;-O2")
+  target_compile_definitions(baryviz_tests_pipeline PRIVATE BARYVIZ_TEST_CONTRACTED_DRAW=1)
+endif()
 baryviz_add_test_part(image baryviz_image)
 baryviz_add_test_part(mesh baryviz_mesh)
 baryviz_add_test_part(geometry baryviz_mesh)
@@ -37,7 +45,7 @@ foreach(part vis cli)
     add_dependencies(baryviz_tests_${part} baryviz)
   endif()
 endforeach()
-# The OpenGL backend (issue 5), only when it is built: rendered through EGL on Mesa's llvmpipe
+# The OpenGL backend, only when it is built: rendered through EGL on Mesa's llvmpipe
 # and compared with the reference; each test skips with a message where no context can be made.
 if(BARYVIZ_HAVE_OPENGL)
   baryviz_add_test_part(gl baryviz_gl)

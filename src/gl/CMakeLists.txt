@@ -1,4 +1,4 @@
-# The OpenGL backend (issue 5): libbaryviz_gl, built only with BARYVIZ_OPENGL (top-level
+# The OpenGL backend: libbaryviz_gl (baryviz::gl), built only with BARYVIZ_OPENGL (top-level
 # CMakeLists.txt). GLSL lives in shaders/*.glsl and is embedded into the library at build time.
 file(GLOB BARYVIZ_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 file(GLOB BARYVIZ_GLSL_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.glsl)
@@ -12,6 +12,10 @@ add_custom_command(
   VERBATIM)
 
 add_library(baryviz_gl STATIC ${BARYVIZ_GL_SOURCES} ${BARYVIZ_GLSL_CPP})
-target_include_directories(baryviz_gl PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(baryviz_gl PUBLIC baryviz_vis PRIVATE PkgConfig::EPOXY PkgConfig::GLFW)
+target_include_directories(baryviz_gl PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# libepoxy is public: a user program that draws its own shaders calls GL through it, as we do.
+target_link_libraries(baryviz_gl PUBLIC baryviz_vis PkgConfig::baryviz_epoxy PRIVATE PkgConfig::baryviz_glfw)
 target_compile_definitions(baryviz_gl PUBLIC BARYVIZ_HAVE_OPENGL=1)
+baryviz_target_settings(baryviz_gl)
+baryviz_export_name(baryviz_gl gl)
