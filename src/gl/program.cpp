@@ -10,6 +10,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <array>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -81,12 +83,11 @@ std::string prelude(GLenum type, const ProgramSources& sources) {
     return std::string("#version 330 core\n#define BARYVIZ_") + stage + "_STAGE 1\n" + sources.defines;
 }
 
-unsigned compile(GLenum type, const std::string& file, const ProgramSources& sources, const SourceOverrides& overrides) {
-    Assembly a{sources, overrides, {}, {}, prelude(type, sources)};
-    a.append(file);
+// Compiles one stage's complete text; `what` names it in the error, `legend` may follow.
+unsigned compile_text(GLenum type, const std::string& text, const std::string& what, const std::string& legend = "") {
     const GLuint shader = glCreateShader(type);
-    const char* text = a.text.c_str();
-    glShaderSource(shader, 1, &text, nullptr);
+    const char* source = text.c_str();
+    glShaderSource(shader, 1, &source, nullptr);
     glCompileShader(shader);
     GLint ok = GL_FALSE;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
@@ -96,9 +97,48 @@ unsigned compile(GLenum type, const std::string& file, const ProgramSources& sou
         std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
         glGetShaderInfoLog(shader, length, nullptr, log.data());
         glDeleteShader(shader);
-        throw std::runtime_error("GLSL: " + file + " does not compile " + source_legend(a.files) + ":\n" + log);
+        throw std::runtime_error("GLSL: " + what + " does not compile" + (legend.empty() ? "" : " " + legend) + ":\n" + log);
     }
     return shader;
+}
+
+unsigned compile(GLenum type, const std::string& file, const ProgramSources& sources, const SourceOverrides& overrides) {
+    Assembly a{sources, overrides, {}, {}, prelude(type, sources)};
+    a.append(file);
+    return compile_text(type, a.text, file, source_legend(a.files));
+}
+
+// Compiles the stages that are given (empty text: no such stage), links them and returns the
+// program; `what` names the program in errors.
+unsigned build_program(const std::array<std::function<unsigned()>, 3>& stages, const std::string& what) {
+    std::vector<GLuint> shaders;
+    try {
+        for (const auto& stage : stages) {
+            if (stage) shaders.push_back(stage());
+        }
+    } catch (...) {
+        for (GLuint s : shaders) glDeleteShader(s);
+        throw;
+    }
+    const GLuint id = glCreateProgram();
+    for (GLuint s : shaders) glAttachShader(id, s);
+    glBindFragDataLocation(id, 0, "color");  // a `layout(location = ...)` in the source wins
+    glLinkProgram(id);
+    for (GLuint s : shaders) {
+        glDetachShader(id, s);
+        glDeleteShader(s);
+    }
+    GLint ok = GL_FALSE;
+    glGetProgramiv(id, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        GLint length = 0;
+        glGetProgramiv(id, GL_INFO_LOG_LENGTH, &length);
+        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+        glGetProgramInfoLog(id, length, nullptr, log.data());
+        glDeleteProgram(id);
+        throw std::runtime_error("GLSL: " + what + " do not link:\n" + log);
+    }
+    return id;
 }
 
 }  // namespace
@@ -131,34 +171,25 @@ SourceOverrides read_source_overrides(const std::string& directory) {
 }
 
 Program::Program(const ProgramSources& sources, const SourceOverrides& overrides) {
-    std::vector<GLuint> shaders;
-    try {
-        shaders.push_back(compile(GL_VERTEX_SHADER, sources.vertex, sources, overrides));
-        if (!sources.geometry.empty()) shaders.push_back(compile(GL_GEOMETRY_SHADER, sources.geometry, sources, overrides));
-        shaders.push_back(compile(GL_FRAGMENT_SHADER, sources.fragment, sources, overrides));
-    } catch (...) {
-        for (GLuint s : shaders) glDeleteShader(s);
-        throw;
-    }
-    id_ = glCreateProgram();
-    for (GLuint s : shaders) glAttachShader(id_, s);
-    glBindFragDataLocation(id_, 0, "color");
-    glLinkProgram(id_);
-    for (GLuint s : shaders) {
-        glDetachShader(id_, s);
-        glDeleteShader(s);
-    }
-    GLint ok = GL_FALSE;
-    glGetProgramiv(id_, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        GLint length = 0;
-        glGetProgramiv(id_, GL_INFO_LOG_LENGTH, &length);
-        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        glGetProgramInfoLog(id_, length, nullptr, log.data());
-        glDeleteProgram(id_);
-        throw std::runtime_error("GLSL: " + sources.vertex + " + " + (sources.geometry.empty() ? "" : sources.geometry + " + ") +
-                                 sources.fragment + " do not link:\n" + log);
-    }
+    auto stage = [&](GLenum type, const std::string& file) -> std::function<unsigned()> {
+        if (file.empty()) return {};
+        return [&, type] { return compile(type, file, sources, overrides); };
+    };
+    id_ = build_program({stage(GL_VERTEX_SHADER, sources.vertex), stage(GL_GEOMETRY_SHADER, sources.geometry),
+                         stage(GL_FRAGMENT_SHADER, sources.fragment)},
+                        sources.vertex + " + " + (sources.geometry.empty() ? "" : sources.geometry + " + ") +
+                            sources.fragment);
+}
+
+Program::Program(const ProgramText& text) {
+    auto stage = [](GLenum type, const std::string& source, const char* name) -> std::function<unsigned()> {
+        if (source.empty()) return {};
+        return [type, &source, name] { return compile_text(type, source, std::string("the ") + name + " stage"); };
+    };
+    id_ = build_program({stage(GL_VERTEX_SHADER, text.vertex, "vertex"),
+                         stage(GL_GEOMETRY_SHADER, text.geometry, "geometry"),
+                         stage(GL_FRAGMENT_SHADER, text.fragment, "fragment")},
+                        "the vertex, geometry and fragment stages");
 }
 
 Program::~Program() { glDeleteProgram(id_); }
@@ -170,8 +201,13 @@ int Program::location(const std::string& name) const { return glGetUniformLocati
 void Program::set(const std::string& name, float v) const { glUniform1f(location(name), v); }
 void Program::set(const std::string& name, int v) const { glUniform1i(location(name), v); }
 void Program::set(const std::string& name, bool v) const { glUniform1i(location(name), v ? 1 : 0); }
+void Program::set(const std::string& name, unsigned v) const { glUniform1ui(location(name), v); }
+void Program::set(const std::string& name, const glm::vec2& v) const { glUniform2fv(location(name), 1, glm::value_ptr(v)); }
 void Program::set(const std::string& name, const glm::vec3& v) const { glUniform3fv(location(name), 1, glm::value_ptr(v)); }
 void Program::set(const std::string& name, const glm::vec4& v) const { glUniform4fv(location(name), 1, glm::value_ptr(v)); }
+void Program::set(const std::string& name, const glm::mat3& m) const {
+    glUniformMatrix3fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
+}
 void Program::set(const std::string& name, const glm::mat4& m) const {
     glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(m));
 }

@@ -1,6 +1,7 @@
 // The OpenGL backend's draw (renderer.hpp): scene preparation, buffers, state, programs.
 #include "baryviz/gl/renderer.hpp"
 
+#include "baryviz/gl/draw.hpp"
 #include "baryviz/gl/mode_programs.hpp"
 #include "baryviz/gl/offscreen_target.hpp"
 #include "baryviz/util/error.hpp"
@@ -34,35 +35,6 @@ struct PreparedScene {
         vis::validate_scene(scene, mode);  // now with the element counts
     }
 };
-
-void apply_state(const vis::Scene& scene) {
-    const RenderState& s = scene.state;
-    glViewport(s.viewport.x, s.viewport.y, s.viewport.width, s.viewport.height);
-    glDisable(GL_BLEND);
-    glDisable(GL_DITHER);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_MULTISAMPLE);
-    glDisable(GL_FRAMEBUFFER_SRGB);
-    glDisable(GL_STENCIL_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
-    glFrontFace(GL_CCW);
-    if (s.cull == CullMode::none) {
-        glDisable(GL_CULL_FACE);
-    } else {
-        glEnable(GL_CULL_FACE);
-        glCullFace(s.cull == CullMode::back ? GL_BACK : GL_FRONT);
-    }
-    if (s.depth_test == DepthTest::off) {
-        glDisable(GL_DEPTH_TEST);  // as the reference: no test and no depth write
-    } else {
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(s.depth_test == DepthTest::less         ? GL_LESS
-                    : s.depth_test == DepthTest::less_equal ? GL_LEQUAL
-                                                            : GL_ALWAYS);
-    }
-    glDepthMask(s.depth_write ? GL_TRUE : GL_FALSE);
-}
 
 }  // namespace
 
@@ -150,10 +122,8 @@ void Renderer::draw(const vis::Scene& scene, const vis::RenderMode& mode, const 
 
     const Program& program = state_->program(*mp, *in.colouring.map);
     state_->upload(in, mp->per_face);
-    apply_state(s);
-    glClearColor(s.background.r, s.background.g, s.background.b, s.background.a);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    apply_render_state(s.state);
+    clear(s.background);
 
     program.use();
     mp->set_uniforms(program, s, in);

@@ -1,7 +1,9 @@
 #pragma once
-// A linked GLSL program assembled from the embedded sources (shader_sources.hpp).
+// A linked GLSL program: either a user's own complete GLSL text (ProgramText), or one assembled
+// from baryviz's embedded sources (ProgramSources, shader_sources.hpp).
 //
-// Each stage's source is
+// A ProgramText stage is compiled exactly as written: its own `#version` line, nothing
+// prepended, no `#include` resolution. An assembled stage's source is
 //     #version 330 core
 //     #define BARYVIZ_VERTEX_STAGE 1     (or _GEOMETRY_, _FRAGMENT_: derivatives exist only in
 //                                         fragment shaders, so the libraries guard them)
@@ -30,6 +32,15 @@ struct ProgramSources {
     std::map<std::string, std::string> generated;  // virtual include files
 };
 
+// A user's own program: each stage's complete GLSL text (the twin of a functor). `geometry`
+// empty: no geometry stage. The fragment output at location 0 is the colour (name it `color`
+// or give it `layout(location = 0)`).
+struct ProgramText {
+    std::string vertex;
+    std::string geometry;
+    std::string fragment;
+};
+
 // Source text replacing embedded files (for experiments and for the tests' deliberately wrong
 // shaders); keyed by file name.
 using SourceOverrides = std::map<std::string, std::string>;
@@ -47,6 +58,7 @@ class Program {
 public:
     // Compiles and links; throws std::runtime_error with the compiler's log on failure.
     explicit Program(const ProgramSources& sources, const SourceOverrides& overrides = {});
+    explicit Program(const ProgramText& text);
     ~Program();
     Program(const Program&) = delete;
     Program& operator=(const Program&) = delete;
@@ -58,8 +70,11 @@ public:
     void set(const std::string& name, float v) const;
     void set(const std::string& name, int v) const;
     void set(const std::string& name, bool v) const;
+    void set(const std::string& name, unsigned v) const;
+    void set(const std::string& name, const glm::vec2& v) const;
     void set(const std::string& name, const glm::vec3& v) const;
     void set(const std::string& name, const glm::vec4& v) const;
+    void set(const std::string& name, const glm::mat3& m) const;
     void set(const std::string& name, const glm::mat4& m) const;
 
 private:

@@ -1,0 +1,64 @@
+#pragma once
+// The OpenGL twin of baryviz::draw(), for a user's own shaders: the same RenderState, the same
+// vertex span and indices, drawn with a program built from the user's GLSL (Program(ProgramText)
+// in program.hpp) into the framebuffer bound now (an OffscreenTarget, offscreen_target.hpp).
+//
+//   gl::HeadlessContext context;                       // context.hpp
+//   gl::OffscreenTarget target(width, height);
+//   target.bind();
+//   gl::Program program(gl::ProgramText{vertex_glsl, "", fragment_glsl});
+//   program.use();
+//   program.set("mvp", mvp);                           // the functor's members, by name
+//   gl::apply_render_state(state);                     // the CPU draw's RenderState
+//   gl::clear(background);
+//   gl::draw_indexed(std::span<const Vertex>(vertices), layout, indices);
+//   ImageRGBA8 gpu = target.read_rgba8();             // PNG layout, like Framebuffer::read_rgba8
+//
+// What it does not do: textures, uniform blocks or several draws' state management (plain GL
+// through libepoxy, which baryviz::gl links publicly, does those); it creates and deletes its
+// buffers on every call, as a verification draw, not a fast path. Needs a current context.
+#include "baryviz/pipeline/render_state.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include <glm/vec4.hpp>
+
+namespace baryviz::gl {
+
+// One `layout(location = L) in` attribute of the vertex shader: `components` floats (1..4) at
+// byte `offset` of the vertex struct, e.g. {0, 3, offsetof(Vertex, position)}. Every attribute
+// is float (GL_FLOAT, not normalised), as the functors' vertex members are.
+struct VertexAttribute {
+    unsigned location = 0;
+    int components = 0;
+    std::size_t offset = 0;
+};
+
+// Sets what RenderState says, with GL's names: glViewport, glEnable/glCullFace(GL_BACK or
+// GL_FRONT) with glFrontFace(GL_CCW), glDepthFunc (less, lequal, always) or GL_DEPTH_TEST off,
+// glDepthMask; and what the reference always does: glProvokingVertex(GL_LAST_VERTEX_CONVENTION),
+// blending, dithering, scissor, stencil, multisampling and sRGB conversion off, all colour
+// channels written. subpixel_bits, tile_size and threads have no GL counterpart (the GPU snaps
+// to its own GL_SUBPIXEL_BITS: see GlInfo).
+void apply_render_state(const RenderState& state);
+
+// glClearColor + glClearDepth(1) + glClear of colour and depth: Framebuffer::clear's twin.
+void clear(const glm::vec4& color, float depth = 1.0f);
+
+// One indexed GL_TRIANGLES draw of `vertices` (vertex_size bytes each) with the program in
+// use. Throws InputError, as baryviz::draw() does, for an index count that is not a multiple
+// of 3 or an index out of range, and for an attribute outside the vertex; std::runtime_error
+// when GL reports an error.
+void draw_indexed(const void* vertices, std::size_t vertex_size, std::size_t vertex_count,
+                  std::span<const VertexAttribute> layout, std::span<const std::uint32_t> indices);
+
+// The same, typed: draw_indexed(std::span<const Vertex>(vertices), layout, indices).
+template <class Vertex>
+void draw_indexed(std::span<const Vertex> vertices, std::span<const VertexAttribute> layout,
+                  std::span<const std::uint32_t> indices) {
+    draw_indexed(vertices.data(), sizeof(Vertex), vertices.size(), layout, indices);
+}
+
+}  // namespace baryviz::gl
