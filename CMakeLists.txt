@@ -95,6 +95,12 @@ add_library(baryviz_all INTERFACE)
 target_link_libraries(baryviz_all INTERFACE baryviz_vis $<$<BOOL:${BARYVIZ_HAVE_OPENGL}>:baryviz_gl>)
 baryviz_export_name(baryviz_all baryviz)
 
+# Fetched with FetchContent's OVERRIDE_FIND_PACKAGE (CMake >= 3.24), a parent's
+# find_package(baryviz COMPONENTS gl) is answered by CMake's redirect file: say whether gl exists.
+if(NOT PROJECT_IS_TOP_LEVEL AND CMAKE_FIND_PACKAGE_REDIRECTS_DIR)
+  file(WRITE ${CMAKE_FIND_PACKAGE_REDIRECTS_DIR}/baryviz-extra.cmake "set(baryviz_gl_FOUND ${BARYVIZ_HAVE_OPENGL})\n")
+endif()
+
 # --- The command-line tool --------------------------------------------------------------------
 if(BARYVIZ_BUILD_CLI OR BARYVIZ_BUILD_TESTS)
   file(GLOB BARYVIZ_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)

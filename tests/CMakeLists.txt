@@ -37,6 +37,9 @@ baryviz_add_test_part(image baryviz_image)
 baryviz_add_test_part(mesh baryviz_mesh)
 baryviz_add_test_part(geometry baryviz_mesh)
 baryviz_add_test_part(vis baryviz_vis)
+# The consumer examples' shaders, compiled with the library's own settings (examples/).
+baryviz_add_test_part(examples baryviz_pipeline baryviz_mesh baryviz_image)
+target_include_directories(baryviz_tests_examples PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 # Tests that run the `baryviz` executable end to end (exit codes, error messages, files written).
 baryviz_add_test_part(cli baryviz_vis)
 # Both run the executable (the reference-image check re-runs each manifest command).
