@@ -362,8 +362,7 @@ void validate_render_state(const RenderState& state, const Framebuffer& fb);  //
 // fragment stages into `fb`. Throws InputError for an index out of range, an index count
 // that is not a multiple of 3, or an invalid state (tile size, sub-pixel bits).
 template <class VS, class GS, class FS>
-    requires VertexShader<VS> && GeometryShader<GS, typename VS::Output> &&
-             FragmentShader<FS, typename GS::Output>
+    requires VertexStage<VS> && GeometryStage<GS, typename VS::Output> && FragmentStage<FS, typename GS::Output>
 void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, const GS& geometry_shader,
           const FS& fragment_shader, std::span<const typename VS::Input> vertices,
           std::span<const std::uint32_t> indices) {
@@ -477,7 +476,7 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
 
 // The same draw without a geometry stage.
 template <class VS, class FS>
-    requires VertexShader<VS> && FragmentShader<FS, typename VS::Output>
+    requires VertexStage<VS> && FragmentStage<FS, typename VS::Output>
 void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, const FS& fragment_shader,
           std::span<const typename VS::Input> vertices, std::span<const std::uint32_t> indices) {
     draw(fb, state, vertex_shader, PassThroughGeometry<typename VS::Output>{}, fragment_shader, vertices, indices);

@@ -18,6 +18,8 @@
 //       FragmentResult operator()(const Fragment<MyGeometryShader::Output>& in, glm::vec4& color) const;
 //   };                                            //   keep, or discard (GLSL's `discard`)
 //
+// draw() checks them against the concepts VertexStage, GeometryStage and FragmentStage (below).
+//
 // Varyings come in three blocks, one per GLSL interpolation qualifier:
 //   * `smooth`        -- perspective-correct (GLSL's default);
 //   * `noperspective` -- linear in window space;
@@ -78,7 +80,8 @@ enum class FragmentResult : std::uint8_t { keep, discard };
 // (lanes 0 = (x, y), 1 = (x+1, y), 2 = (x, y+1), 3 = (x+1, y+1), x and y even, window
 // coordinates with y up), so that derivatives can be taken (see dFdx below). Lanes whose
 // pixel the triangle does not cover are helpers: their inputs are interpolated (extrapolated)
-// all the same, but they are never written.
+// all the same, but they are never written (and not even interpolated for a shader that
+// declares it takes no derivatives: see uses_derivatives below).
 template <class Vertex>
 struct Fragment {
     typename Vertex::Smooth smooth;
@@ -179,24 +182,63 @@ struct PassThroughGeometry {
 };
 
 // --- Compile-time checks of the three stages --------------------------------------------------
+// draw() requires these of its functors, so that a stage of the wrong shape fails at the call,
+// naming the concept it does not satisfy, not deep inside the pipeline. They are named
+// `...Stage`, not `...Shader`, so that a user's `struct VertexShader` beside
+// `using namespace baryviz;` does not collide with them.
+
+namespace detail {
+template <class T>
+struct is_valid_shader_vertex : std::false_type {};
+// The block rules ShaderVertex static_asserts, checked here without instantiating it, so that
+// a bad block fails the concept rather than the static_assert.
+template <class SmoothBlock, class NoPerspectiveBlock, class FlatBlock>
+struct is_valid_shader_vertex<ShaderVertex<SmoothBlock, NoPerspectiveBlock, FlatBlock>>
+    : std::bool_constant<is_float_block_v<SmoothBlock> && is_float_block_v<NoPerspectiveBlock> &&
+                         std::is_trivially_copyable_v<FlatBlock>> {};
+}  // namespace detail
+
+// What a vertex or geometry stage outputs per vertex: a ShaderVertex<Smooth, NoPerspective, Flat>
+// whose blocks follow the rules above (floats only for smooth and noperspective, trivially
+// copyable for flat).
+template <class T>
+concept ShaderOutput = detail::is_valid_shader_vertex<T>::value;
+
+// A vertex stage: `VS::Output vs(const VS::Input&) const`, Output a ShaderOutput.
 template <class VS>
-concept VertexShader = requires(const VS& vs, const typename VS::Input& in) {
+concept VertexStage = ShaderOutput<typename VS::Output> && requires(const VS& vs, const typename VS::Input& in) {
     { vs(in) } -> std::same_as<typename VS::Output>;
 };
 
+// A geometry stage taking triangles of `In` (the vertex stage's Output):
+// `gs(const std::array<In, 3>&, std::uint32_t primitive_id, Emitter<GS::Output>&) const`,
+// Output a ShaderOutput. It must emit through an Emitter of its own Output type.
 template <class GS, class In>
-concept GeometryShader =
-    requires(const GS& gs, const std::array<In, 3>& tri, Emitter<typename GS::Output>& out) { gs(tri, 0u, out); };
+concept GeometryStage =
+    ShaderOutput<typename GS::Output> &&
+    requires(const GS& gs, const std::array<In, 3>& tri, std::uint32_t primitive_id,
+             Emitter<typename GS::Output>& out) { gs(tri, primitive_id, out); };
 
-// The fragment stage returns exactly FragmentResult: a functor returning bool (or anything that
-// converts to it) is rejected, not reinterpreted.
+// A fragment stage for fragments of `Vertex` (the last vertex-processing stage's Output). It
+// returns exactly FragmentResult: a functor returning bool (or anything that converts to it) is
+// rejected, not reinterpreted.
 template <class FS, class Vertex>
-concept FragmentShader = requires(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color) {
+concept FragmentStage = requires(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color) {
     { fs(f, color) } -> std::same_as<FragmentResult>;  // return FragmentResult::keep or ::discard, not a bool
 };
 
-// A fragment shader may declare `static constexpr bool uses_derivatives = false;` to skip
-// interpolating helper lanes. Without the declaration, derivatives are available.
+// Helper lanes cost interpolation. A quad whose covered lanes all fail the early depth test is
+// never interpolated. Otherwise, by default, all four lanes are interpolated -- barycentrics,
+// every smooth and noperspective float, the flat block and the built-ins -- so that derivatives
+// can read any of them, although the shader runs only on the covered lanes that passed the
+// depth test. A fragment shader that takes no derivatives may declare
+//
+//     static constexpr bool uses_derivatives = false;
+//
+// and then only the lanes the shader runs on are interpolated: the helper lanes (pixels the
+// triangle does not cover) and the covered lanes that failed the depth test are skipped. Such a
+// shader must not take derivatives nor read `quad`: the skipped lanes hold whatever an earlier
+// quad left there.
 template <class FS>
 constexpr bool fragment_shader_uses_derivatives() {
     if constexpr (requires { FS::uses_derivatives; }) {
