@@ -26,6 +26,7 @@
 // submission order, and on per-sample arithmetic that is the same whichever thread or tile
 // runs it. The thread count and the tile size change nothing but the speed.
 #include "baryviz/pipeline/clipping.hpp"
+#include "baryviz/pipeline/determinism.hpp"
 #include "baryviz/pipeline/draw_scratch.hpp"
 #include "baryviz/pipeline/fixed_point.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
@@ -368,6 +369,7 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
           std::span<const std::uint32_t> indices) {
     using VOut = typename VS::Output;
     using GOut = typename GS::Output;
+    check_fp_contraction();  // this function's arithmetic is compiled with the caller's flags
     detail::validate_render_state(state, fb);
     if (indices.size() % 3 != 0) {
         throw InputError("draw: index count " + std::to_string(indices.size()) + " is not a multiple of 3");
