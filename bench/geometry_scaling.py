@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Load, topology and curvature time against mesh size (issue 3, "Speed and scale").
+"""Load, topology and curvature time against mesh size ("Speed and scale", bench/RESULTS-geometry.md).
 
 For icosphere levels 4..9 (5K to 5.2M triangles) the script writes each mesh as binary PLY and as
 OBJ with `baryviz convert`, then runs bench/geometry_scaling.cpp (baryviz_bench_geometry) on each

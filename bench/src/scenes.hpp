@@ -1,5 +1,5 @@
 #pragma once
-// The benchmark's scenes (issue 6): what each one draws, at which size, in which mode.
+// The benchmark's scenes (bench/RESULTS-performance.md): what each one draws, at which size, in which mode.
 //
 //   S1        icosphere level 8 (1 310 720 triangles), 1920×1080, gouraud   many small triangles
 //   S2        icosphere level 2 (320 triangles), 3840×2160, phong           fill-bound

@@ -1,6 +1,6 @@
 #pragma once
 // The options of `baryviz render` that describe the data, its colouring, the lighting switch and
-// the overlays (issue 4), shared with the commands that render scenes (gallery, reference).
+// the overlays, shared with the commands that render scenes (gallery, reference).
 #include "args.hpp"
 
 #include "baryviz/vis/builtin_data.hpp"

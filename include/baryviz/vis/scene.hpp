@@ -1,6 +1,6 @@
 #pragma once
 // A scene: everything that decides an image, in one description that both backends read
-// (the CPU reference here, the OpenGL backend of issue 5): mesh, camera, image size, fixed-
+// (the CPU reference here, the OpenGL backend in src/gl/): mesh, camera, image size, fixed-
 // function state, background, lights, the data and how it is coloured, and the overlays.
 //
 // The modes (render_modes(), listed with `baryviz render --help`) and what they implement:
@@ -40,7 +40,7 @@ namespace baryviz::vis {
 
 enum class CameraMode { automatic, window };
 
-// Which quantity the interpolated modes interpolate (issue 4):
+// Which quantity the interpolated modes interpolate (`--interpolate value|colour`):
 //   value   the data value is interpolated and the colour map applied per fragment, so every
 //           pixel shows a colour of the map (the default);
 //   colour  the thesis's route (listing 5, §3.5): each vertex's colour is looked up in the vertex

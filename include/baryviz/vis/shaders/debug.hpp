@@ -1,6 +1,6 @@
 #pragma once
 // Debug modes for checking a GPU's rasterization against the reference, pixel by pixel.
-// Each is a vertex/fragment functor pair; the GLSL twins live in src/gl/shaders/ (issue 5).
+// Each is a vertex/fragment functor pair; the GLSL twins (the OpenGL backend) live in src/gl/shaders/.
 //
 //   barycentric  -- RGB = the perspective-correct barycentric coordinates (λ0, λ1, λ2)
 //   primitive-id -- RGB = (id + 1) as a 24-bit number, R the lowest byte; id is the index of

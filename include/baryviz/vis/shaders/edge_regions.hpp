@@ -1,7 +1,7 @@
 #pragma once
 // Mode `edge-regions` — edge data shown where it lives, the edge analogue of the max diagram
-// (issue 4; Polyscope's edge and halfedge quantities do the same): every pixel takes the value
-// of the edge opposite its SMALLEST barycentric coordinate. The region of edge e in a face is
+// (Polyscope's edge and halfedge quantities do the same): every pixel takes the value of the
+// edge opposite its SMALLEST barycentric coordinate. The region of edge e in a face is
 // the triangle (centroid, both ends of e), one third of the face; with the neighbouring face's
 // third it forms a kite around the edge. Halfedge data use the same rule inside each face with
 // the face's own value for its side (so the kite's two halves may differ).
