@@ -91,8 +91,12 @@ if(BARYVIZ_HAVE_OPENGL)
 endif()
 
 # baryviz::baryviz: every library this build has.
+# (Plain target names, not generator expressions: install(EXPORT) rewrites only plain names.)
 add_library(baryviz_all INTERFACE)
-target_link_libraries(baryviz_all INTERFACE baryviz_vis $<$<BOOL:${BARYVIZ_HAVE_OPENGL}>:baryviz_gl>)
+target_link_libraries(baryviz_all INTERFACE baryviz_vis)
+if(BARYVIZ_HAVE_OPENGL)
+  target_link_libraries(baryviz_all INTERFACE baryviz_gl)
+endif()
 baryviz_export_name(baryviz_all baryviz)
 
 # Fetched with FetchContent's OVERRIDE_FIND_PACKAGE (CMake >= 3.24), a parent's
@@ -106,7 +110,10 @@ if(BARYVIZ_BUILD_CLI OR BARYVIZ_BUILD_TESTS)
   file(GLOB BARYVIZ_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
   add_executable(baryviz ${BARYVIZ_CLI_SOURCES})
   baryviz_target_settings(baryviz)
-  target_link_libraries(baryviz PRIVATE baryviz_vis $<$<BOOL:${BARYVIZ_HAVE_OPENGL}>:baryviz_gl>)
+  target_link_libraries(baryviz PRIVATE baryviz_vis)
+  if(BARYVIZ_HAVE_OPENGL)
+    target_link_libraries(baryviz PRIVATE baryviz_gl)
+  endif()
   baryviz_export_name(baryviz cli)
 endif()
 
