@@ -9,8 +9,8 @@
 #include <baryviz/gl/draw.hpp>
 #include <baryviz/gl/offscreen_target.hpp>
 #include <baryviz/gl/program.hpp>
-#include <baryviz/gl/tolerance.hpp>
 #include <baryviz/image/png.hpp>
+#include <baryviz/image/verdict.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -72,8 +72,8 @@ int main(int argc, char** argv) {
         // Rounding differs by 1 in the bulk (T = 2); where a floor() or a silhouette falls between
         // two float evaluations a pixel may differ by more: allow 4 such pixels per 100 px of
         // width + height (20 at 256x256). P = 0: a moved edge is never forgiven.
-        const gl::Tolerance tolerance{2, 0, 4.0, "rounding; floor() steps and silhouettes"};
-        const gl::Verdict verdict = gl::judge(reference, gpu, tolerance);
+        const baryviz::Tolerance tolerance{2, 0, 4.0, "rounding; floor() steps and silhouettes"};
+        const baryviz::Verdict verdict = baryviz::judge(reference, gpu, tolerance);
         const baryviz::CompareResult& c = verdict.comparison;
 
         std::filesystem::create_directories(out);

@@ -6,7 +6,6 @@
 // halfedge data. Each allowance is about twice the worst case seen.
 #include "baryviz/gl/tolerance.hpp"
 
-#include <cmath>
 #include <string_view>
 
 namespace baryviz::gl {
@@ -46,21 +45,6 @@ Tolerance default_tolerance(std::string_view mode) {
         if (e.mode == mode) return e.tolerance;
     }
     return {0, 0, 0.0, "no measured tolerance for this mode: exact"};
-}
-
-std::uint64_t allowed_outliers(const Tolerance& tolerance, int width, int height) {
-    const double allowed = std::floor(tolerance.outliers_per_100px * (static_cast<double>(width) + height) / 100.0);
-    return allowed > 0.0 ? static_cast<std::uint64_t>(allowed) : 0;
-}
-
-Verdict judge(const ImageRGBA8& reference, const ImageRGBA8& gl, const Tolerance& tolerance) {
-    CompareOptions options;
-    options.threshold = tolerance.threshold;
-    options.position_tolerance = tolerance.position_tolerance;
-    Verdict v;
-    v.comparison = compare_images(reference, gl, options);
-    v.allowed = allowed_outliers(tolerance, reference.width, reference.height);
-    return v;
 }
 
 }  // namespace baryviz::gl
