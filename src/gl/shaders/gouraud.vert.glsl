@@ -1,13 +1,11 @@
-// vis::GouraudVertexShader (gouraud.hpp): the Phong colour per vertex.
+// vis::GouraudVertexShader = SurfaceVertexShader<GouraudPayload> (gouraud.hpp): the Phong colour
+// per vertex (and no world position or normal).
 #include "gouraud.glsl"
-#include "surface_vertex.glsl"
 
-uniform mat4 view_projection;
+#define NO_WORLD_VARYINGS
+out Vertex { GouraudVaryings varyings; } vs_out;  // GouraudPayload::Output
+#include "surface_vertex_shader.glsl"
+
 uniform PhongUniforms phong;
 
-out Vertex { GouraudVaryings varyings; } vs_out;
-
-void main() {
-    gl_Position = clip_position(view_projection, aPos);
-    vs_out.varyings.colour = phong_intensity(phong, aPos, aNormal);
-}
+void payload(SurfaceVertex vertex) { vs_out.varyings.colour = phong_intensity(phong, vertex.position, vertex.normal); }

@@ -11,6 +11,10 @@ struct VertexPayload {
     float value;  // the vertex's data value (NaN = no data)
 };
 
+// A region mode's vertex output, the reference's RegionInputVertex: `out Vertex { REGION_INPUT_VERTEX }
+// vs_out;` in the vertex stage, `in Vertex { REGION_INPUT_VERTEX } gs_in[];` in the geometry stage.
+#define REGION_INPUT_VERTEX SurfaceVaryings varyings; flat VertexPayload flat_varyings;
+
 // Output of the region geometry stage (listing 3).
 struct RegionVaryings {
     vec3 world_position;

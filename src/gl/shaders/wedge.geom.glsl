@@ -11,10 +11,7 @@ layout(triangle_strip, max_vertices = 3) out;
 uniform bool has_per_face;      // WedgeGeometryShader::per_face is not empty
 uniform samplerBuffer per_face;  // RGBA32F, texel f = the three values of face f (alpha unused)
 
-in Vertex {
-    SurfaceVaryings varyings;
-    flat VertexPayload flat_varyings;
-} gs_in[];
+in Vertex { REGION_INPUT_VERTEX } gs_in[];
 
 out Fragment { REGION_FRAGMENT } gs_out;
 

@@ -17,22 +17,17 @@
 
 namespace baryviz::vis {
 
-struct CurvatureVertexShader {
-    using Input = SurfaceVertex;
+// Listing 5: besides the world position and normal, the vertex's value and its map colour.
+struct CurvaturePayload {
     using Output = RegionInputVertex;
-    glm::mat4 view_projection;
     const ColorMap* map = nullptr;
     ValueRange range;
-    Output operator()(const SurfaceVertex& in) const {
-        Output o;
-        o.position = clip_position(view_projection, in.position);
-        o.smooth.world_position = in.position;
-        o.smooth.world_normal = in.normal;
-        o.flat.value = in.value;
-        o.flat.colour = map->map(in.value, range);  // listing 5: vertex_color = get_result_color_gc()
-        return o;
+    void operator()(const SurfaceVertex& vertex, Output& o) const {
+        o.flat.value = vertex.value;
+        o.flat.colour = map->map(vertex.value, range);  // listing 5: vertex_color = get_result_color_gc()
     }
 };
+using CurvatureVertexShader = SurfaceVertexShader<CurvaturePayload>;
 
 struct CurvatureConstantFragmentShader {
     DataUniforms u;

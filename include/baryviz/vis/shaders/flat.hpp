@@ -3,9 +3,10 @@
 // normal n at p = (p1 + p2 + p3)/3. This colour is used then for all pixels", with
 // n̂ = (p2 − p1) × (p3 − p1), normalised (footnote 1).
 //
-// GLSL structure: the vertex shader passes the world position; the geometry shader sees the
-// whole triangle, computes n̂ and the Phong colour at the centroid (phong_model.hpp) once and
-// emits it as a `flat` output; the fragment shader writes it (plus the wireframe).
+// GLSL structure: the vertex shader passes the world position (SurfaceVertexShader<NoPayload>,
+// surface.hpp, as phong's does); the geometry shader sees the whole triangle, computes n̂ and the
+// Phong colour at the centroid (phong_model.hpp) once and emits it as a `flat` output; the
+// fragment shader writes it (plus the wireframe).
 #include "baryviz/vis/shaders/surface.hpp"
 
 namespace baryviz::vis {
@@ -13,21 +14,10 @@ namespace baryviz::vis {
 struct FlatColour {
     glm::vec3 colour;
 };
-using FlatInputVertex = ShaderVertex<SurfaceVaryings>;
+using FlatInputVertex = NoPayload::Output;
 using FlatVertex = ShaderVertex<SurfaceVaryings, None, FlatColour>;
 
-struct FlatVertexShader {
-    using Input = SurfaceVertex;
-    using Output = FlatInputVertex;
-    glm::mat4 view_projection;
-    Output operator()(const SurfaceVertex& in) const {
-        Output o;
-        o.position = clip_position(view_projection, in.position);
-        o.smooth.world_position = in.position;
-        o.smooth.world_normal = in.normal;
-        return o;
-    }
-};
+using FlatVertexShader = SurfaceVertexShader<NoPayload>;
 
 struct FlatGeometryShader {
     using Output = FlatVertex;

@@ -11,18 +11,15 @@ struct GouraudVaryings {
 };
 using GouraudVertex = ShaderVertex<GouraudVaryings>;
 
-struct GouraudVertexShader {
-    using Input = SurfaceVertex;
+// The Phong colour at the vertex with its normal; the varyings have no world position or normal.
+struct GouraudPayload {
     using Output = GouraudVertex;
-    glm::mat4 view_projection;
     PhongUniforms phong;
-    Output operator()(const SurfaceVertex& in) const {
-        Output o;
-        o.position = clip_position(view_projection, in.position);
-        o.smooth.colour = phong_intensity(phong, in.position, in.normal);
-        return o;
+    void operator()(const SurfaceVertex& vertex, Output& o) const {
+        o.smooth.colour = phong_intensity(phong, vertex.position, vertex.normal);
     }
 };
+using GouraudVertexShader = SurfaceVertexShader<GouraudPayload>;
 
 struct GouraudFragmentShader {
     OverlayUniforms overlay;

@@ -30,29 +30,25 @@ using InterpolateVertex = ShaderVertex<InterpolateVaryings>;
 
 enum class InterpolateSource { value, vertex_colour, buffer_colour };
 
-struct InterpolateVertexShader {
-    using Input = SurfaceVertex;
+// Besides the world position and normal: known·value, known, and the colour (the colour route's
+// map colour, listing 5, or the buffer's).
+struct InterpolatePayload {
     using Output = InterpolateVertex;
-    glm::mat4 view_projection;
     InterpolateSource source = InterpolateSource::value;
     const ColorMap* map = nullptr;  // for the colour route
     ValueRange range;
-    Output operator()(const SurfaceVertex& in) const {
-        Output o;
-        o.position = clip_position(view_projection, in.position);
-        o.smooth.world_position = in.position;
-        o.smooth.world_normal = in.normal;
-        const bool known = !is_nan(in.value);
-        o.smooth.known_value = known ? in.value : 0.0f;
+    void operator()(const SurfaceVertex& vertex, Output& o) const {
+        const bool known = !is_nan(vertex.value);
+        o.smooth.known_value = known ? vertex.value : 0.0f;
         o.smooth.known = known ? 1.0f : 0.0f;
         if (source == InterpolateSource::vertex_colour) {
-            o.smooth.colour = map->map(in.value, range);  // listing 5: vertex_color = get_result_color_gc()
+            o.smooth.colour = map->map(vertex.value, range);  // listing 5: vertex_color = get_result_color_gc()
         } else {
-            o.smooth.colour = in.colour;
+            o.smooth.colour = vertex.colour;
         }
-        return o;
     }
 };
+using InterpolateVertexShader = SurfaceVertexShader<InterpolatePayload>;
 
 // The interpolated value at a fragment (NaN = no data), see the file comment.
 inline float interpolated_value(const Fragment<InterpolateVertex>& f) {

@@ -1,25 +1,15 @@
 #pragma once
 // Mode `phong` — the Phong lighting model of the thesis's §1.3 evaluated per fragment:
 // emission, ambient, diffuse and specular with shininess k, summed over every light
-// (phong_model.hpp), with the interpolated vertex normal renormalised per fragment.
+// (phong_model.hpp), with the interpolated vertex normal renormalised per fragment. The vertex
+// stage passes the world position and normal (SurfaceVertexShader<NoPayload>, surface.hpp).
 #include "baryviz/vis/shaders/surface.hpp"
 
 namespace baryviz::vis {
 
-using PhongVertex = ShaderVertex<SurfaceVaryings>;
+using PhongVertex = NoPayload::Output;
 
-struct PhongVertexShader {
-    using Input = SurfaceVertex;
-    using Output = PhongVertex;
-    glm::mat4 view_projection;
-    Output operator()(const SurfaceVertex& in) const {
-        Output o;
-        o.position = clip_position(view_projection, in.position);
-        o.smooth.world_position = in.position;
-        o.smooth.world_normal = in.normal;
-        return o;
-    }
-};
+using PhongVertexShader = SurfaceVertexShader<NoPayload>;
 
 struct PhongFragmentShader {
     PhongUniforms phong;

@@ -14,24 +14,19 @@ struct VertexPayload {
     glm::vec3 colour;  // listing 2's vertex_color (vertex-flat) or listing 5's (curvature colours)
     float value;       // the vertex's data value (NaN = no data)
 };
-using RegionInputVertex = ShaderVertex<SurfaceVaryings, None, VertexPayload>;
+using RegionInputVertex = ShaderVertex<SurfaceVaryings, None, VertexPayload>;  // GLSL: REGION_INPUT_VERTEX
 
-// The vertex shader of the region modes without per-vertex lighting: position and normal
-// through, the buffer's value and colour as the per-vertex payload.
-struct RegionVertexShader {
-    using Input = SurfaceVertex;
+// The vertex stage of the region modes without per-vertex lighting (max-diagram, edge-regions,
+// edge-linear, face-flat): besides the world position and normal, the buffer's colour and value
+// as the per-vertex payload.
+struct RegionPayload {
     using Output = RegionInputVertex;
-    glm::mat4 view_projection;
-    Output operator()(const SurfaceVertex& in) const {
-        Output o;
-        o.position = clip_position(view_projection, in.position);
-        o.smooth.world_position = in.position;
-        o.smooth.world_normal = in.normal;
-        o.flat.colour = in.colour;
-        o.flat.value = in.value;
-        return o;
+    void operator()(const SurfaceVertex& vertex, Output& o) const {
+        o.flat.colour = vertex.colour;
+        o.flat.value = vertex.value;
     }
 };
+using RegionVertexShader = SurfaceVertexShader<RegionPayload>;
 
 // Output of the region geometry stage (listing 3): the varyings, the corner's barycentric
 // coordinate vector `coords`, and the triangle's three wedge values and colours as flat inputs.

@@ -15,11 +15,13 @@
 
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <span>
 
 #include <glm/glm.hpp>
 
 #include <type_traits>
+#include <utility>
 
 namespace baryviz::vis {
 
@@ -44,6 +46,55 @@ inline glm::vec4 clip_position(const glm::mat4& view_projection, const glm::vec3
 }
 
 inline bool is_nan(float x) { return x != x; }
+
+// A smooth block that carries SurfaceVaryings' two members: every surface mode's but gouraud's,
+// whose vertex stage hands on only its colour (GLSL: its .vert.glsl defines NO_WORLD_VARYINGS).
+template <class Smooth>
+concept WorldVaryings = requires(Smooth& s) {
+    { s.world_position } -> std::same_as<glm::vec3&>;
+    { s.world_normal } -> std::same_as<glm::vec3&>;
+};
+
+// The vertex stage of every surface mode (GLSL: surface_vertex_shader.glsl): gl_Position, the
+// world position and normal where the mode's smooth varyings have them, then the mode's payload
+// fills in the rest of the output (its colour, value, known flag, ...):
+//
+//   struct MyPayload {                     // its members: the mode's vertex uniforms
+//       using Output = ShaderVertex<...>;  // GLSL: the mode's `out Vertex { ... } vs_out;`
+//       void operator()(const SurfaceVertex& vertex, Output& o) const;  // GLSL: void payload(SurfaceVertex vertex)
+//   };
+//   using MyVertexShader = SurfaceVertexShader<MyPayload>;
+template <class Payload>
+struct SurfaceVertexShader {
+    using Input = SurfaceVertex;
+    using Output = typename Payload::Output;
+    glm::mat4 view_projection;
+    [[no_unique_address]] Payload payload;
+
+    SurfaceVertexShader() = default;
+    // MyVertexShader{view_projection, MyPayload's members in their order}.
+    template <class... PayloadMembers>
+    SurfaceVertexShader(const glm::mat4& vp, PayloadMembers&&... members)
+        : view_projection(vp), payload{std::forward<PayloadMembers>(members)...} {}
+
+    Output operator()(const SurfaceVertex& vertex) const {
+        Output o;
+        o.position = clip_position(view_projection, vertex.position);
+        if constexpr (WorldVaryings<typename Output::Smooth>) {
+            o.smooth.world_position = vertex.position;
+            o.smooth.world_normal = vertex.normal;
+        }
+        payload(vertex, o);
+        return o;
+    }
+};
+
+// The payload of the modes whose vertex stage hands on the world position and normal only (flat,
+// phong; GLSL: surface.vert.glsl).
+struct NoPayload {
+    using Output = ShaderVertex<SurfaceVaryings>;
+    void operator()(const SurfaceVertex&, Output&) const {}
+};
 
 // Uniforms of every data mode's fragment shader.
 struct DataUniforms {

@@ -14,21 +14,16 @@
 
 namespace baryviz::vis {
 
-struct VertexFlatVertexShader {
-    using Input = SurfaceVertex;
+// Listing 2: besides the world position and normal, the Phong colour at the vertex and its value.
+struct VertexFlatPayload {
     using Output = RegionInputVertex;
-    glm::mat4 view_projection;
     PhongUniforms phong;
-    Output operator()(const SurfaceVertex& in) const {
-        Output o;
-        o.position = clip_position(view_projection, in.position);
-        o.smooth.world_position = in.position;
-        o.smooth.world_normal = in.normal;
-        o.flat.colour = phong_intensity(phong, in.position, in.normal);  // vertex_color = get_result_color_lighting(...)
-        o.flat.value = in.value;
-        return o;
+    void operator()(const SurfaceVertex& vertex, Output& o) const {
+        o.flat.colour = phong_intensity(phong, vertex.position, vertex.normal);  // vertex_color = get_result_color_lighting(...)
+        o.flat.value = vertex.value;
     }
 };
+using VertexFlatVertexShader = SurfaceVertexShader<VertexFlatPayload>;
 
 struct VertexFlatFragmentShader {
     OverlayUniforms overlay;
