@@ -28,17 +28,18 @@ void principal_curvatures(double mean, double gaussian, double& k1, double& k2) 
 Curvature compute_curvature(const Mesh& mesh, const MeshTopology& topology, const CurvatureOptions& options) {
     Curvature c;
     c.options = options;
-    c.faces = compute_face_geometry(mesh);
-    c.corner_area = compute_corner_areas(mesh, c.faces, options.area);
-    c.vertex_area = gather_corner_values(mesh, topology, c.corner_area);
-    c.edges = compute_edge_curvature(mesh, topology, c.faces);
-    c.vertex_normal = compute_vertex_normals(mesh, topology, c.faces, NormalWeighting::angle);
-    c.gaussian_integrated = compute_angle_defect(mesh, topology, c.faces);
+    const int threads = options.threads;
+    c.faces = compute_face_geometry(mesh, threads);
+    c.corner_area = compute_corner_areas(mesh, c.faces, options.area, threads);
+    c.vertex_area = gather_corner_values(mesh, topology, c.corner_area, threads);
+    c.edges = compute_edge_curvature(mesh, topology, c.faces, threads);
+    c.vertex_normal = compute_vertex_normals(mesh, topology, c.faces, NormalWeighting::angle, threads);
+    c.gaussian_integrated = compute_angle_defect(mesh, topology, c.faces, threads);
     if (options.mean_method == MeanCurvatureMethod::edge) {
-        c.mean_integrated = integrated_mean_curvature_from_edges(topology, c.edges);
+        c.mean_integrated = integrated_mean_curvature_from_edges(topology, c.edges, threads);
     } else {
-        c.mean_integrated =
-            integrated_mean_curvature_cotan(compute_mean_curvature_normal(mesh, topology, c.faces), c.vertex_normal);
+        c.mean_integrated = integrated_mean_curvature_cotan(
+            compute_mean_curvature_normal(mesh, topology, c.faces, threads), c.vertex_normal);
     }
 
     const std::size_t nv = mesh.positions.size();

@@ -1,5 +1,7 @@
 #include "baryviz/geometry/face_geometry.hpp"
 
+#include "baryviz/util/parallel_for.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,7 +9,7 @@
 
 namespace baryviz {
 
-FaceGeometry compute_face_geometry(const Mesh& mesh) {
+FaceGeometry compute_face_geometry(const Mesh& mesh, int threads) {
     const std::size_t nf = mesh.triangles.size();
     FaceGeometry g;
     g.area.assign(nf, 0.0);
@@ -15,11 +17,7 @@ FaceGeometry compute_face_geometry(const Mesh& mesh) {
     g.corner_angle.assign(nf, {0.0, 0.0, 0.0});
     g.corner_cot.assign(nf, {0.0, 0.0, 0.0});
     g.degenerate.assign(nf, 0);
-    const long long n = static_cast<long long>(nf);
-#ifdef BARYVIZ_HAVE_OPENMP
-#pragma omp parallel for schedule(static)
-#endif
-    for (long long fs = 0; fs < n; ++fs) {
+    parallel_for(threads, static_cast<long long>(nf), [&](long long fs) {
         const auto f = static_cast<std::size_t>(fs);
         const auto& t = mesh.triangles[f];
         const glm::dvec3 p[3] = {mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]]};
@@ -45,7 +43,7 @@ FaceGeometry compute_face_geometry(const Mesh& mesh) {
             g.area[f] = 0.5 * twice_area;
             g.normal[f] = cross / twice_area;
         }
-    }
+    });
     for (std::size_t f = 0; f < nf; ++f) {
         g.degenerate_count += g.degenerate[f];
         g.total_area += g.area[f];

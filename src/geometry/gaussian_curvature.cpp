@@ -7,8 +7,9 @@
 
 namespace baryviz {
 
-std::vector<double> compute_angle_defect(const Mesh& mesh, const MeshTopology& topology, const FaceGeometry& faces) {
-    const std::vector<double> angle_sum = gather_corner_values(mesh, topology, faces.corner_angle);
+std::vector<double> compute_angle_defect(const Mesh& mesh, const MeshTopology& topology, const FaceGeometry& faces,
+                                         int threads) {
+    const std::vector<double> angle_sum = gather_corner_values(mesh, topology, faces.corner_angle, threads);
     std::vector<double> defect(angle_sum.size(), 0.0);
     constexpr double pi = std::numbers::pi;
     for (std::size_t v = 0; v < defect.size(); ++v) {

@@ -3,6 +3,7 @@
 #include "baryviz/geometry/mean_curvature.hpp"
 
 #include "baryviz/geometry/corner.hpp"
+#include "baryviz/util/parallel_for.hpp"
 
 #include <cmath>
 
@@ -10,27 +11,24 @@
 
 namespace baryviz {
 
-EdgeCurvature compute_edge_curvature(const Mesh& mesh, const MeshTopology& topology, const FaceGeometry& faces) {
+EdgeCurvature compute_edge_curvature(const Mesh& mesh, const MeshTopology& topology, const FaceGeometry& faces,
+                                     int threads) {
     const std::size_t ne = topology.edges.size();
     EdgeCurvature out;
     out.length.assign(ne, 0.0);
     out.dihedral_angle.assign(ne, 0.0);
     out.mean_curvature.assign(ne, 0.0);
     out.valid.assign(ne, 0);
-    const long long n = static_cast<long long>(ne);
-#ifdef BARYVIZ_HAVE_OPENMP
-#pragma omp parallel for schedule(static)
-#endif
-    for (long long es = 0; es < n; ++es) {
+    parallel_for(threads, static_cast<long long>(ne), [&](long long es) {
         const auto e = static_cast<std::uint32_t>(es);
         const auto& edge = topology.edges[e];
         const glm::dvec3 d = mesh.positions[edge[1]] - mesh.positions[edge[0]];
         const double length = glm::length(d);
         out.length[e] = length;
         const auto ef = topology.faces_of_edge(e);
-        if (ef.size() != 2 || topology.edge_is_inconsistent[e]) continue;
+        if (ef.size() != 2 || topology.edge_is_inconsistent[e]) return;
         const auto f1 = ef.first[0], f2 = ef.first[1];
-        if (faces.degenerate[f1] || faces.degenerate[f2] || !(length > 0.0)) continue;
+        if (faces.degenerate[f1] || faces.degenerate[f2] || !(length > 0.0)) return;
         // ê in face 1's winding: face 1 traverses the edge min -> max or max -> min.
         const auto& t1 = mesh.triangles[f1];
         const int c = corner_of(t1, edge[0]);
@@ -41,34 +39,27 @@ EdgeCurvature compute_edge_curvature(const Mesh& mesh, const MeshTopology& topol
         out.dihedral_angle[e] = theta;
         out.mean_curvature[e] = 0.5 * theta * length;
         out.valid[e] = 1;
-    }
+    });
     for (std::size_t e = 0; e < ne; ++e) out.invalid_count += !out.valid[e];
     return out;
 }
 
-std::vector<double> integrated_mean_curvature_from_edges(const MeshTopology& topology, const EdgeCurvature& edges) {
-    const long long nv = static_cast<long long>(topology.vertex_count);
+std::vector<double> integrated_mean_curvature_from_edges(const MeshTopology& topology, const EdgeCurvature& edges,
+                                                         int threads) {
     std::vector<double> h(topology.vertex_count, 0.0);
-#ifdef BARYVIZ_HAVE_OPENMP
-#pragma omp parallel for schedule(static)
-#endif
-    for (long long vs = 0; vs < nv; ++vs) {
+    parallel_for(threads, static_cast<long long>(h.size()), [&](long long vs) {
         const auto v = static_cast<std::uint32_t>(vs);
         double sum = 0.0;
         for (auto e : topology.edges_of_vertex(v)) sum += edges.mean_curvature[e];
         h[v] = 0.5 * sum;
-    }
+    });
     return h;
 }
 
 std::vector<glm::dvec3> compute_mean_curvature_normal(const Mesh& mesh, const MeshTopology& topology,
-                                                      const FaceGeometry& faces) {
-    const long long nv = static_cast<long long>(mesh.positions.size());
+                                                      const FaceGeometry& faces, int threads) {
     std::vector<glm::dvec3> k(mesh.positions.size(), glm::dvec3(0.0));
-#ifdef BARYVIZ_HAVE_OPENMP
-#pragma omp parallel for schedule(static)
-#endif
-    for (long long vs = 0; vs < nv; ++vs) {
+    parallel_for(threads, static_cast<long long>(k.size()), [&](long long vs) {
         const auto v = static_cast<std::uint32_t>(vs);
         const glm::dvec3 x = mesh.positions[v];
         glm::dvec3 sum(0.0);
@@ -82,7 +73,7 @@ std::vector<glm::dvec3> compute_mean_curvature_normal(const Mesh& mesh, const Me
             sum += faces.corner_cot[f][j] * (x - mesh.positions[t[l]]);
         }
         k[v] = 0.5 * sum;
-    }
+    });
     return k;
 }
 

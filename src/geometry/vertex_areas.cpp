@@ -3,6 +3,7 @@
 
 #include "baryviz/geometry/corner.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/parallel_for.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -25,20 +26,16 @@ const char* to_string(VertexAreaType type) {
 }
 
 std::vector<std::array<double, 3>> compute_corner_areas(const Mesh& mesh, const FaceGeometry& faces,
-                                                        VertexAreaType type) {
+                                                        VertexAreaType type, int threads) {
     const std::size_t nf = mesh.triangles.size();
     std::vector<std::array<double, 3>> parts(nf, {0.0, 0.0, 0.0});
-    const long long n = static_cast<long long>(nf);
-#ifdef BARYVIZ_HAVE_OPENMP
-#pragma omp parallel for schedule(static)
-#endif
-    for (long long fs = 0; fs < n; ++fs) {
+    parallel_for(threads, static_cast<long long>(nf), [&](long long fs) {
         const auto f = static_cast<std::size_t>(fs);
-        if (faces.degenerate[f]) continue;
+        if (faces.degenerate[f]) return;
         const double A = faces.area[f];
         if (type == VertexAreaType::barycentric) {
             parts[f] = {A / 3.0, A / 3.0, A / 3.0};
-            continue;
+            return;
         }
         const auto& t = mesh.triangles[f];
         const auto& cot = faces.corner_cot[f];
@@ -57,7 +54,7 @@ std::vector<std::array<double, 3>> compute_corner_areas(const Mesh& mesh, const 
         }
         if (type == VertexAreaType::voronoi) {
             parts[f] = voronoi;
-            continue;
+            return;
         }
         // Listing 6. An angle is obtuse when its cotangent is negative (cot = u·v / |u×v|).
         int obtuse = -1;
@@ -69,29 +66,25 @@ std::vector<std::array<double, 3>> compute_corner_areas(const Mesh& mesh, const 
         } else {
             for (int i = 0; i < 3; ++i) parts[f][i] = (i == obtuse) ? A / 2.0 : A / 4.0;
         }
-    }
+    });
     return parts;
 }
 
 std::vector<double> gather_corner_values(const Mesh& mesh, const MeshTopology& topology,
-                                         const std::vector<std::array<double, 3>>& corner_values) {
-    const long long nv = static_cast<long long>(mesh.positions.size());
+                                         const std::vector<std::array<double, 3>>& corner_values, int threads) {
     std::vector<double> sum(mesh.positions.size(), 0.0);
-#ifdef BARYVIZ_HAVE_OPENMP
-#pragma omp parallel for schedule(static)
-#endif
-    for (long long vs = 0; vs < nv; ++vs) {
+    parallel_for(threads, static_cast<long long>(sum.size()), [&](long long vs) {
         const auto v = static_cast<std::uint32_t>(vs);
         double s = 0.0;
         for (auto f : topology.faces_of_vertex(v)) s += corner_values[f][corner_of(mesh.triangles[f], v)];
         sum[v] = s;
-    }
+    });
     return sum;
 }
 
 std::vector<double> compute_vertex_areas(const Mesh& mesh, const MeshTopology& topology, const FaceGeometry& faces,
-                                         VertexAreaType type) {
-    return gather_corner_values(mesh, topology, compute_corner_areas(mesh, faces, type));
+                                         VertexAreaType type, int threads) {
+    return gather_corner_values(mesh, topology, compute_corner_areas(mesh, faces, type, threads), threads);
 }
 
 }  // namespace baryviz

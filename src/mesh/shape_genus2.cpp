@@ -47,7 +47,7 @@ implicit_surface::FieldValue double_torus(const glm::dvec3& p) {
 
 }  // namespace
 
-Mesh make_genus2(int k) {
+Mesh make_genus2(int k, int threads) {
     // Grid spacing: the tube radius over k. The box covers the surface with a margin of more than
     // one cell (the blend adds at most s ln 2 ≈ 0.14 to the radius).
     const double h = kMinor / k;
@@ -63,10 +63,10 @@ Mesh make_genus2(int k) {
     // rounds of valence flips and tangential relaxation (10 iterations each) make the triangulation regular enough that
     // the angle defect tracks the surface's curvature (see shape_implicit.hpp).
     implicit_surface::project_onto_surface(m, double_torus, 8);
-    implicit_surface::relax_on_surface(m, double_torus, 10, 3);
+    implicit_surface::relax_on_surface(m, double_torus, 10, 3, threads);
     for (int round = 0; round < 2; ++round) {
         implicit_surface::flip_towards_valence_six(m, 20);
-        implicit_surface::relax_on_surface(m, double_torus, 10, 3);
+        implicit_surface::relax_on_surface(m, double_torus, 10, 3, threads);
     }
     m.source = "genus2:" + std::to_string(k);
     return m;

@@ -2,6 +2,7 @@
 #include "shape_implicit.hpp"
 
 #include "baryviz/mesh/topology.hpp"
+#include "baryviz/util/parallel_for.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -163,15 +164,16 @@ void project_onto_surface(Mesh& mesh, Field field, int newton_steps) {
     for (auto& p : mesh.positions) p = newton(p, field, newton_steps);
 }
 
-void relax_on_surface(Mesh& mesh, Field field, int iterations, int newton_steps) {
-    const MeshTopology topology = build_topology(mesh);
+void relax_on_surface(Mesh& mesh, Field field, int iterations, int newton_steps, int threads) {
+    const MeshTopology topology = build_topology(mesh, threads);
     std::vector<glm::dvec3> next(mesh.positions.size());
-    const auto n = static_cast<std::int64_t>(mesh.positions.size());
+    const auto n = static_cast<long long>(mesh.positions.size());
+    // Small meshes on one thread: starting a team costs more than the loop.
+    const int team = n > 50000 ? threads : 1;
     for (int it = 0; it < iterations; ++it) {
         // Jacobi: every vertex reads the previous positions and writes only its own, so the
         // result does not depend on the thread count.
-#pragma omp parallel for schedule(static) if (n > 50000)
-        for (std::int64_t i = 0; i < n; ++i) {
+        parallel_for(team, n, [&](long long i) {
             const auto v = static_cast<std::uint32_t>(i);
             const glm::dvec3 p = mesh.positions[v];
             glm::dvec3 sum(0.0);
@@ -185,7 +187,7 @@ void relax_on_surface(Mesh& mesh, Field field, int iterations, int newton_steps)
             const double g2 = glm::dot(g, g);
             const glm::dvec3 tangential = g2 > 0.0 ? step - (glm::dot(step, g) / g2) * g : step;
             next[v] = newton(p + tangential, field, newton_steps);
-        }
+        });
         mesh.positions.swap(next);
     }
 }

@@ -45,7 +45,8 @@ Mesh polygonize_marching_tetrahedra(Field field, const Grid& grid);
 
 void project_onto_surface(Mesh& mesh, Field field, int newton_steps);
 
-void relax_on_surface(Mesh& mesh, Field field, int iterations, int newton_steps);
+// `threads`: for meshes of more than 50000 vertices (0 = as many as OpenMP offers).
+void relax_on_surface(Mesh& mesh, Field field, int iterations, int newton_steps, int threads = 0);
 
 // Flips every interior edge whose flip brings the four vertices involved closer to valence 6 (the
 // sum of (valence − 6)² decreases; Botsch & Kobbelt, "A remeshing approach to multiresolution

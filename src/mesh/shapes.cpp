@@ -59,7 +59,7 @@ std::string format_value(double v) {
 
 }  // namespace
 
-Mesh make_shape(const std::string& spec) {
+Mesh make_shape(const std::string& spec, int threads) {
     const auto colon = spec.find(':');
     const std::string name = spec.substr(0, colon);
     const ShapeInfo* info = nullptr;
@@ -109,7 +109,7 @@ Mesh make_shape(const std::string& spec) {
         }
         m = make_torus(values[0], values[1], integer(2), integer(3));
     } else if (name == "genus2") {
-        m = make_genus2(integer(0));
+        m = make_genus2(integer(0), threads);
     } else if (name == "cylinder") {
         m = make_cylinder(values[0], values[1], integer(2), integer(3));
     } else if (name == "saddle") {

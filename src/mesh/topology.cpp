@@ -3,6 +3,8 @@
 // result does not depend on the thread count.
 #include "baryviz/mesh/topology.hpp"
 
+#include "baryviz/util/parallel_for.hpp"
+
 #include <algorithm>
 #include <numeric>
 
@@ -54,7 +56,7 @@ std::optional<std::uint32_t> MeshTopology::find_edge(std::uint32_t a, std::uint3
     return std::nullopt;
 }
 
-MeshTopology build_topology(const Mesh& mesh) {
+MeshTopology build_topology(const Mesh& mesh, int threads) {
     MeshTopology t;
     const std::size_t nv = mesh.positions.size();
     const std::size_t nf = mesh.triangles.size();
@@ -81,16 +83,13 @@ MeshTopology build_topology(const Mesh& mesh) {
     }
     // 2. Within each bucket order by (larger vertex, h): buckets are as small as the valence.
     const long long nv_signed = static_cast<long long>(nv);
-#ifdef BARYVIZ_HAVE_OPENMP
-#pragma omp parallel for schedule(dynamic, 1024)
-#endif
-    for (long long v = 0; v < nv_signed; ++v) {
+    parallel_for_dynamic(threads, nv_signed, 1024, [&](long long v) {
         std::sort(sorted.begin() + bucket_offsets[v], sorted.begin() + bucket_offsets[v + 1],
                   [&](std::uint32_t a, std::uint32_t b) {
                       const auto ha = hi(a), hb = hi(b);
                       return ha != hb ? ha < hb : a < b;
                   });
-    }
+    });
     // 3. Unique edges in (min, max) order; edge -> faces in increasing face order.
     t.face_edges.assign(nf, {0, 0, 0});
     t.edge_face_offsets.push_back(0);
@@ -144,47 +143,41 @@ MeshTopology build_topology(const Mesh& mesh) {
     for (std::uint32_t e = 0; e < ne; ++e) {
         if (t.edge_is_boundary[e]) t.vertex_is_boundary[t.edges[e][0]] = t.vertex_is_boundary[t.edges[e][1]] = 1;
     }
-#ifdef BARYVIZ_HAVE_OPENMP
-#pragma omp parallel
-#endif
-    {
-        std::vector<std::uint32_t> parent;  // local union-find over the vertex's faces
-#ifdef BARYVIZ_HAVE_OPENMP
-#pragma omp for schedule(dynamic, 1024)
-#endif
-        for (long long vs = 0; vs < nv_signed; ++vs) {
-            const auto v = static_cast<std::uint32_t>(vs);
-            const auto faces = t.faces_of_vertex(v);
-            if (faces.size() == 0) {
-                t.vertex_is_isolated[v] = 1;
+    parallel_for_dynamic(threads, nv_signed, 1024, [&](long long vs) {
+        // A local union-find over the vertex's faces, in storage kept per thread so that it is
+        // not allocated again for every vertex.
+        thread_local std::vector<std::uint32_t> parent;
+        const auto v = static_cast<std::uint32_t>(vs);
+        const auto faces = t.faces_of_vertex(v);
+        if (faces.size() == 0) {
+            t.vertex_is_isolated[v] = 1;
+            return;
+        }
+        parent.resize(faces.size());
+        std::iota(parent.begin(), parent.end(), 0u);
+        auto local = [&](std::uint32_t f) {
+            return static_cast<std::uint32_t>(std::lower_bound(faces.begin(), faces.end(), f) - faces.begin());
+        };
+        auto find = [&](std::uint32_t x) {
+            while (parent[x] != x) x = parent[x] = parent[parent[x]];
+            return x;
+        };
+        bool on_nonmanifold_edge = false;
+        for (auto e : t.edges_of_vertex(v)) {
+            const auto ef = t.faces_of_edge(e);
+            if (ef.size() >= 3) {
+                on_nonmanifold_edge = true;
                 continue;
             }
-            parent.resize(faces.size());
-            std::iota(parent.begin(), parent.end(), 0u);
-            auto local = [&](std::uint32_t f) {
-                return static_cast<std::uint32_t>(std::lower_bound(faces.begin(), faces.end(), f) - faces.begin());
-            };
-            auto find = [&](std::uint32_t x) {
-                while (parent[x] != x) x = parent[x] = parent[parent[x]];
-                return x;
-            };
-            bool on_nonmanifold_edge = false;
-            for (auto e : t.edges_of_vertex(v)) {
-                const auto ef = t.faces_of_edge(e);
-                if (ef.size() >= 3) {
-                    on_nonmanifold_edge = true;
-                    continue;
-                }
-                if (ef.size() == 2) {
-                    auto a = find(local(ef.first[0])), b = find(local(ef.first[1]));
-                    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-                }
+            if (ef.size() == 2) {
+                auto a = find(local(ef.first[0])), b = find(local(ef.first[1]));
+                if (a != b) parent[std::max(a, b)] = std::min(a, b);
             }
-            std::size_t fans = 0;
-            for (std::uint32_t i = 0; i < parent.size(); ++i) fans += find(i) == i;
-            t.vertex_is_nonmanifold[v] = on_nonmanifold_edge || fans > 1;
         }
-    }
+        std::size_t fans = 0;
+        for (std::uint32_t i = 0; i < parent.size(); ++i) fans += find(i) == i;
+        t.vertex_is_nonmanifold[v] = on_nonmanifold_edge || fans > 1;
+    });
 
     // 6. Boundary loops: walk boundary edges, leaving each vertex along its face-orientation
     // successor where there is one.

@@ -1,7 +1,7 @@
 #include "baryviz/pipeline/framebuffer.hpp"
-#include "baryviz/pipeline/threads.hpp"
 
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/parallel_for.hpp"
 
 #include <algorithm>
 #include <utility>
@@ -36,11 +36,9 @@ Framebuffer::Framebuffer(int width, int height, const glm::vec4& color, float de
 void Framebuffer::clear(const glm::vec4& color, float depth, int threads) {
     const std::uint8_t c[4] = {unorm8_from_float(color.r), unorm8_from_float(color.g), unorm8_from_float(color.b),
                                unorm8_from_float(color.a)};
-    const int rows = height_;
     // Rows in parallel: each row is written by one thread, so the result cannot depend on them.
-#pragma omp parallel for schedule(static) num_threads(resolve_thread_count(threads))
-    for (int y = 0; y < rows; ++y) {
-        const std::size_t begin = index(0, y), end = begin + static_cast<std::size_t>(width_);
+    parallel_for(threads, height_, [&](long long row) {
+        const std::size_t begin = index(0, static_cast<int>(row)), end = begin + static_cast<std::size_t>(width_);
         if (format_ == ColorFormat::rgba8) {
             std::uint8_t* p = color8_.data() + begin * 4;
             for (std::size_t i = begin; i < end; ++i, p += 4) std::memcpy(p, c, 4);
@@ -48,7 +46,7 @@ void Framebuffer::clear(const glm::vec4& color, float depth, int threads) {
             std::fill(color32f_.begin() + begin, color32f_.begin() + end, color);
         }
         std::fill(depth_.begin() + begin, depth_.begin() + end, depth);
-    }
+    });
 }
 
 glm::vec4 Framebuffer::color(int x, int y) const {
@@ -68,9 +66,8 @@ void Framebuffer::read_rgba8(ImageRGBA8& image, int threads) const {
     if (image.width != width_ || image.height != height_) {
         throw std::invalid_argument("Framebuffer::read_rgba8: image size differs from the framebuffer's");
     }
-    const int rows = height_;
-#pragma omp parallel for schedule(static) num_threads(resolve_thread_count(threads))
-    for (int y = 0; y < rows; ++y) {
+    parallel_for(threads, height_, [&](long long row) {
+        const int y = static_cast<int>(row);
         std::uint8_t* out = image.at(0, height_ - 1 - y);  // flip: PNG row 0 is the top
         if (format_ == ColorFormat::rgba8) {
             std::memcpy(out, &color8_[index(0, y) * 4], static_cast<std::size_t>(width_) * 4);
@@ -83,7 +80,7 @@ void Framebuffer::read_rgba8(ImageRGBA8& image, int threads) const {
                 out[3] = unorm8_from_float(c.a);
             }
         }
-    }
+    });
 }
 
 ImageRGBA8 Framebuffer::take_rgba8(int threads) && {
@@ -91,12 +88,11 @@ ImageRGBA8 Framebuffer::take_rgba8(int threads) && {
     const int half = height_ / 2;
     const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4;
     // Rows y and height − 1 − y swap: each pair by one thread.
-#pragma omp parallel for schedule(static) num_threads(resolve_thread_count(threads))
-    for (int y = 0; y < half; ++y) {
+    parallel_for(threads, half, [&](long long y) {
         std::uint8_t* a = color8_.data() + static_cast<std::size_t>(y) * row_bytes;
         std::uint8_t* b = color8_.data() + static_cast<std::size_t>(height_ - 1 - y) * row_bytes;
         std::swap_ranges(a, a + row_bytes, b);
-    }
+    });
     ImageRGBA8 image;
     image.width = width_;
     image.height = height_;

@@ -2,12 +2,14 @@
 
 namespace baryviz::vis {
 
-MeshGeometry build_mesh_geometry(const Mesh& mesh) {
+MeshGeometry build_mesh_geometry(const Mesh& mesh, int threads) {
     validate_mesh(mesh);
     MeshGeometry g;
     g.mesh = &mesh;
-    g.topology = build_topology(mesh);
-    g.curvature = compute_curvature(mesh, g.topology);
+    g.topology = build_topology(mesh, threads);
+    CurvatureOptions options;  // the defaults: mixed areas, edge-based mean curvature
+    options.threads = threads;
+    g.curvature = compute_curvature(mesh, g.topology, options);
     g.bounds = bounding_sphere(mesh);
     return g;
 }

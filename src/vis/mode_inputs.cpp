@@ -1,7 +1,7 @@
 // Preparing a mode's buffers and uniforms from a scene (mode_inputs.hpp).
 #include "baryviz/vis/mode_inputs.hpp"
 
-#include "baryviz/pipeline/threads.hpp"
+#include "baryviz/util/parallel_for.hpp"
 
 #include <limits>
 
@@ -14,9 +14,7 @@ namespace {
 std::vector<glm::vec3> per_face_wedges(const ElementData& d, const Mesh& mesh, const MeshTopology& topology,
                                        int threads) {
     std::vector<glm::vec3> out(mesh.triangles.size());
-    const long long faces = static_cast<long long>(out.size());
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (long long f = 0; f < faces; ++f) {
+    parallel_for(threads, static_cast<long long>(out.size()), [&](long long f) {
         for (int i = 0; i < 3; ++i) {
             float v = 0.0f;
             switch (d.element) {
@@ -28,7 +26,7 @@ std::vector<glm::vec3> per_face_wedges(const ElementData& d, const Mesh& mesh, c
             }
             out[f][i] = v;
         }
-    }
+    });
     return out;
 }
 
@@ -44,24 +42,22 @@ ModeInputs prepare_mode_inputs(const Scene& scene, const Camera& camera) {
     if (in.has_data) in.displayed = displayed_data(scene, g);
     in.colouring = data_colouring(scene, in.displayed);
 
-    const int threads = resolve_thread_count(scene.state.threads);
+    const int threads = scene.state.threads;
     const long long nv = static_cast<long long>(mesh.positions.size());
     in.vertices.resize(static_cast<std::size_t>(nv));
     const bool vertex_values = in.has_data && in.displayed.element == Element::vertex;
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (long long v = 0; v < nv; ++v) {
+    parallel_for(threads, nv, [&](long long v) {
         SurfaceVertex& out = in.vertices[v];
         out.position = glm::vec3(mesh.positions[v]);
         out.normal = glm::vec3(g.curvature.vertex_normal[v]);
         out.value = vertex_values ? in.displayed.values[v] : std::numeric_limits<float>::quiet_NaN();
         out.colour = 0.5f + 0.5f * out.normal;
-    }
+    });
     const long long nf = static_cast<long long>(mesh.triangles.size());
     in.indices.resize(static_cast<std::size_t>(3 * nf));
-#pragma omp parallel for schedule(static) num_threads(threads)
-    for (long long f = 0; f < nf; ++f) {
+    parallel_for(threads, nf, [&](long long f) {
         for (int i = 0; i < 3; ++i) in.indices[3 * f + i] = mesh.triangles[f][i];
-    }
+    });
     if (in.has_data && in.displayed.element != Element::vertex) {
         in.per_face = per_face_wedges(in.displayed, mesh, g.topology, threads);
     }

@@ -1,5 +1,5 @@
-// Face and vertex normals, the sign conventions of the dihedral angle and mean curvature, and
-// independence of the results from the thread count.
+// Face and vertex normals and the sign conventions of the dihedral angle and mean curvature
+// (independence from the thread count: test_thread_count.cpp).
 #include <doctest/doctest.h>
 
 #include "baryviz/geometry/curvature.hpp"
@@ -8,14 +8,9 @@
 #include "baryviz/mesh/shapes.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <numbers>
 
 #include <glm/geometric.hpp>
-
-#ifdef BARYVIZ_HAVE_OPENMP
-#include <omp.h>
-#endif
 
 using namespace baryviz;
 
@@ -111,30 +106,4 @@ TEST_CASE("statistics: percentiles and masks") {
     CHECK(s.percentile[3] == doctest::Approx(2.0));  // 25th: position 1.0
     CHECK(s.percentile[0] == doctest::Approx(1.04));  // 1st: position 0.04
     CHECK(summarize({}).count == 0);
-}
-
-TEST_CASE("curvature does not depend on the thread count") {
-#ifdef BARYVIZ_HAVE_OPENMP
-    const Mesh m = make_shape("bumpy-sphere:5");
-    const int before = omp_get_max_threads();
-    omp_set_num_threads(1);
-    const auto t1 = build_topology(m);
-    const auto c1 = compute_curvature(m, t1, {VertexAreaType::mixed, MeanCurvatureMethod::cotan});
-    omp_set_num_threads(4);
-    const auto t4 = build_topology(m);
-    const auto c4 = compute_curvature(m, t4, {VertexAreaType::mixed, MeanCurvatureMethod::cotan});
-    omp_set_num_threads(before);
-    CHECK(t1.edges == t4.edges);
-    CHECK(t1.face_edges == t4.face_edges);
-    auto same = [](const std::vector<double>& a, const std::vector<double>& b) {
-        return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-    };
-    CHECK(same(c1.gaussian, c4.gaussian));
-    CHECK(same(c1.mean, c4.mean));
-    CHECK(same(c1.vertex_area, c4.vertex_area));
-    CHECK(same(c1.edges.mean_curvature, c4.edges.mean_curvature));
-    CHECK(std::memcmp(&c1.total_gaussian, &c4.total_gaussian, sizeof(double)) == 0);
-#else
-    MESSAGE("skipping: built without OpenMP");
-#endif
 }

@@ -33,6 +33,10 @@ const char* to_string(MeanCurvatureMethod method);
 struct CurvatureOptions {
     VertexAreaType area = VertexAreaType::mixed;
     MeanCurvatureMethod mean_method = MeanCurvatureMethod::edge;
+    // Threads for the loops over faces, edges and vertices; 0 = as many as OpenMP offers
+    // (util/threads.hpp). Every value is computed element by element and summed in a fixed order,
+    // so the result is bit-identical for every thread count.
+    int threads = 0;
 };
 
 struct Curvature {

@@ -30,8 +30,9 @@ struct FaceGeometry {
 // The relative threshold of the definition above.
 inline constexpr double kDegenerateFaceTolerance = 1e-12;
 
-// Linear; parallel over faces when OpenMP is on (each face writes only its own entries, the total
-// is summed afterwards in face order, so results do not depend on the thread count).
-FaceGeometry compute_face_geometry(const Mesh& mesh);
+// Linear; parallel over faces on `threads` threads (0 = as many as OpenMP offers; see
+// util/threads.hpp). Each face writes only its own entries and the totals are summed afterwards in
+// face order, so the result does not depend on the thread count.
+FaceGeometry compute_face_geometry(const Mesh& mesh, int threads = 0);
 
 }  // namespace baryviz

@@ -15,6 +15,8 @@
 
 namespace baryviz {
 
-std::vector<double> compute_angle_defect(const Mesh& mesh, const MeshTopology& topology, const FaceGeometry& faces);
+// `threads`: for the per-vertex angle sums (0 = as many as OpenMP offers; results do not depend on it).
+std::vector<double> compute_angle_defect(const Mesh& mesh, const MeshTopology& topology, const FaceGeometry& faces,
+                                         int threads = 0);
 
 }  // namespace baryviz

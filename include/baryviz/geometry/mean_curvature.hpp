@@ -32,14 +32,19 @@ struct EdgeCurvature {
     std::size_t invalid_count = 0;
 };
 
-EdgeCurvature compute_edge_curvature(const Mesh& mesh, const MeshTopology& topology, const FaceGeometry& faces);
+// `threads` below: how many threads the loop over edges or vertices runs on (0 = as many as OpenMP
+// offers); each element is computed on its own, so results do not depend on it.
+
+EdgeCurvature compute_edge_curvature(const Mesh& mesh, const MeshTopology& topology, const FaceGeometry& faces,
+                                     int threads = 0);
 
 // H(V) = ½ Σ H(E_i) over the vertex's edges, in edge order.
-std::vector<double> integrated_mean_curvature_from_edges(const MeshTopology& topology, const EdgeCurvature& edges);
+std::vector<double> integrated_mean_curvature_from_edges(const MeshTopology& topology, const EdgeCurvature& edges,
+                                                         int threads = 0);
 
 // ½ Σ_j (cot α_j + cot β_j)(x_V − x_j) per vertex (= 2 H A n), summed face by face in face order.
 std::vector<glm::dvec3> compute_mean_curvature_normal(const Mesh& mesh, const MeshTopology& topology,
-                                                      const FaceGeometry& faces);
+                                                      const FaceGeometry& faces, int threads = 0);
 
 // H(V) from the cotangent formula: |vector| / 2, negative where vector · normal < 0.
 std::vector<double> integrated_mean_curvature_cotan(const std::vector<glm::dvec3>& mean_curvature_normal,

@@ -30,17 +30,20 @@ enum class VertexAreaType { barycentric, voronoi, mixed };
 VertexAreaType parse_vertex_area_type(const std::string& name);
 const char* to_string(VertexAreaType type);
 
+// `threads` below: how many threads the loop over faces or vertices runs on (0 = as many as OpenMP
+// offers); each element is computed on its own, so results do not depend on it.
+
 // Part of face f's area that belongs to its corner i.
 std::vector<std::array<double, 3>> compute_corner_areas(const Mesh& mesh, const FaceGeometry& faces,
-                                                        VertexAreaType type);
+                                                        VertexAreaType type, int threads = 0);
 
 // Per vertex, the sum of its corners' parts (in increasing face order). Isolated vertices get 0.
 std::vector<double> compute_vertex_areas(const Mesh& mesh, const MeshTopology& topology, const FaceGeometry& faces,
-                                         VertexAreaType type);
+                                         VertexAreaType type, int threads = 0);
 
 // Per-vertex sum of per-corner values, in increasing face order (deterministic). Used for areas
 // and angle sums alike.
 std::vector<double> gather_corner_values(const Mesh& mesh, const MeshTopology& topology,
-                                         const std::vector<std::array<double, 3>>& corner_values);
+                                         const std::vector<std::array<double, 3>>& corner_values, int threads = 0);
 
 }  // namespace baryviz

@@ -8,7 +8,8 @@
 //
 // Normals are unit length; a vertex whose weighted sum vanishes (isolated, or only degenerate
 // faces around it) gets (0, 0, 0) rather than NaN. Summation runs over the vertex's faces in
-// increasing face order, so the result does not depend on the thread count.
+// increasing face order, so the result does not depend on the thread count (`threads`, 0 = as
+// many as OpenMP offers).
 #include "baryviz/geometry/face_geometry.hpp"
 #include "baryviz/mesh/topology.hpp"
 
@@ -20,9 +21,10 @@ enum class NormalWeighting { angle, area };
 
 std::vector<glm::dvec3> compute_vertex_normals(const Mesh& mesh, const MeshTopology& topology,
                                                const FaceGeometry& faces,
-                                               NormalWeighting weighting = NormalWeighting::angle);
+                                               NormalWeighting weighting = NormalWeighting::angle, int threads = 0);
 
 // Convenience: builds the topology and face geometry itself.
-std::vector<glm::dvec3> compute_vertex_normals(const Mesh& mesh, NormalWeighting weighting = NormalWeighting::angle);
+std::vector<glm::dvec3> compute_vertex_normals(const Mesh& mesh, NormalWeighting weighting = NormalWeighting::angle,
+                                               int threads = 0);
 
 }  // namespace baryviz

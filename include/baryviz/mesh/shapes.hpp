@@ -42,14 +42,16 @@ struct ShapeInfo {
 const std::vector<ShapeInfo>& shape_catalog();
 
 // Parses "NAME[:p1,p2,...]" and builds the shape. Throws InputError naming the spec for an
-// unknown name, a malformed or out-of-range parameter, or too many parameters.
-Mesh make_shape(const std::string& spec);
+// unknown name, a malformed or out-of-range parameter, or too many parameters. `threads` is for
+// the shapes whose construction runs parallel loops (genus2); 0 = as many as OpenMP offers. The
+// mesh does not depend on it.
+Mesh make_shape(const std::string& spec, int threads = 0);
 
 // The generators behind the names (same defaults, no range checks beyond what geometry needs).
 Mesh make_icosphere(int level);
 Mesh make_uv_sphere(int stacks, int slices);
 Mesh make_torus(double major_radius, double minor_radius, int major_segments, int minor_segments);
-Mesh make_genus2(int k);
+Mesh make_genus2(int k, int threads = 0);
 Mesh make_cylinder(double radius, double height, int segments, int rings);
 Mesh make_saddle(int n, double c);
 Mesh make_bumpy_sphere(int level, double amplitude);

@@ -98,6 +98,8 @@ struct MeshTopology {
 
 // Builds everything above. The mesh must satisfy validate_mesh (indices in range, no repeated
 // vertex in a face). Linear in the mesh size (bucket sorts, no comparison sort of all edges).
-MeshTopology build_topology(const Mesh& mesh);
+// The per-vertex passes run on `threads` threads (0 = as many as OpenMP offers; util/threads.hpp);
+// each vertex writes only its own entries, so the result does not depend on the thread count.
+MeshTopology build_topology(const Mesh& mesh, int threads = 0);
 
 }  // namespace baryviz

@@ -16,7 +16,9 @@ struct MeshGeometry {
     BoundingSphere bounds;  // what fit_camera frames and the lights are placed around
 };
 
-// Validates the mesh (mesh/mesh.hpp's validate_mesh, InputError on failure) and builds the rest.
-MeshGeometry build_mesh_geometry(const Mesh& mesh);
+// Validates the mesh (mesh/mesh.hpp's validate_mesh, InputError on failure) and builds the rest,
+// on `threads` threads (0 = as many as OpenMP offers; as RenderState::threads, the result does not
+// depend on it).
+MeshGeometry build_mesh_geometry(const Mesh& mesh, int threads = 0);
 
 }  // namespace baryviz::vis
