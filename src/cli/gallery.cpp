@@ -144,7 +144,7 @@ std::string format_float(float v) {
 }
 
 // The built-in shapes of the gallery: coarse enough that the regions are visible.
-std::vector<GalleryMesh> builtin_meshes() {
+std::vector<GalleryMesh> builtin_meshes(int threads) {
     struct Spec {
         const char* shape;
         bool tilted;
@@ -166,13 +166,13 @@ std::vector<GalleryMesh> builtin_meshes() {
         std::replace_if(m.slug.begin(), m.slug.end(), [](char c) { return c == ':' || c == ',' || c == '.'; }, '_');
         m.title = s.title;
         m.input = std::string("--shape ") + s.shape + (s.tilted ? " --view tilted" : "");
-        m.mesh = vis::posed_mesh(make_shape(s.shape), s.tilted ? vis::ViewPose::tilted : vis::ViewPose::front);
+        m.mesh = vis::posed_mesh(make_shape(s.shape, threads), s.tilted ? vis::ViewPose::tilted : vis::ViewPose::front);
         out.push_back(std::move(m));
     }
     return out;
 }
 
-std::vector<GalleryMesh> folder_meshes(const std::string& folder) {
+std::vector<GalleryMesh> folder_meshes(const std::string& folder, int threads) {
     std::vector<fs::path> files;
     std::error_code error;
     for (const auto& entry : fs::directory_iterator(folder, error)) {
@@ -188,7 +188,7 @@ std::vector<GalleryMesh> folder_meshes(const std::string& folder) {
         m.title = file.filename().string();
         m.input = file.string();
         m.mesh = load_mesh(file.string());
-        if (orient_outward(m.mesh)) {
+        if (orient_outward(m.mesh, threads)) {
             m.input += " --outward";
             m.note = "Its faces wind clockwise seen from outside (negative volume); --outward reverses them so that "
                      "normals point outwards and the signs of mean curvature and dihedral angle are right.";
@@ -219,9 +219,9 @@ int run_gallery(int argc, char** argv) {
     const int size = static_cast<int>(p.get_int("--size", 16, 4096));
     const int threads = static_cast<int>(p.get_int("--threads", 0, 1024));
 
-    std::vector<GalleryMesh> meshes = builtin_meshes();
+    std::vector<GalleryMesh> meshes = builtin_meshes(threads);
     if (p.has("--meshes")) {
-        for (GalleryMesh& m : folder_meshes(p.get("--meshes"))) meshes.push_back(std::move(m));
+        for (GalleryMesh& m : folder_meshes(p.get("--meshes"), threads)) meshes.push_back(std::move(m));
     }
     std::error_code error;
     fs::create_directories(out, error);
@@ -235,7 +235,7 @@ int run_gallery(int argc, char** argv) {
 
     for (std::size_t mi = 0; mi < meshes.size(); ++mi) {
         const GalleryMesh& gm = meshes[mi];
-        const vis::MeshGeometry geometry = vis::build_mesh_geometry(gm.mesh);
+        const vis::MeshGeometry geometry = vis::build_mesh_geometry(gm.mesh, threads);
         fs::create_directories(fs::path(out) / gm.slug, error);
         if (error) throw InputError("-o: cannot create '" + (fs::path(out) / gm.slug).string() + "': " + error.message());
         // The edge comparison shares the range of the raw edge values.

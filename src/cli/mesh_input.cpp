@@ -13,7 +13,7 @@ void add_mesh_input_options(ArgParser& parser) {
     parser.flag("--weld", "merge vertices whose positions are identical before anything else");
 }
 
-Mesh mesh_from_arguments(const ArgParser& parser) {
+Mesh mesh_from_arguments(const ArgParser& parser, int threads) {
     const auto file = parser.positional_value("MESH");
     const bool shape = parser.has("--shape");
     if (file && shape) throw InputError("give either a MESH file or --shape, not both");
@@ -21,7 +21,7 @@ Mesh mesh_from_arguments(const ArgParser& parser) {
     LoadOptions options;
     options.weld = parser.has("--weld");
     if (file) return load_mesh(*file, options);
-    Mesh mesh = make_shape(parser.get("--shape"));
+    Mesh mesh = make_shape(parser.get("--shape"), threads);
     if (options.weld) weld_vertices(mesh);
     return mesh;
 }

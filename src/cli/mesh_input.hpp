@@ -9,7 +9,8 @@ namespace baryviz::cli {
 // Declares the MESH positional (optional), --shape and --weld.
 void add_mesh_input_options(ArgParser& parser);
 
-// Loads the file or builds the shape; exactly one of the two must be given (InputError otherwise).
-Mesh mesh_from_arguments(const ArgParser& parser);
+// Loads the file or builds the shape (on `threads` threads where the shape's construction has
+// parallel loops; 0 = all); exactly one of the two must be given (InputError otherwise).
+Mesh mesh_from_arguments(const ArgParser& parser, int threads = 0);
 
 }  // namespace baryviz::cli

@@ -40,9 +40,9 @@ glm::vec4 parse_color(const std::string& flag, const std::string& text) {
 
 }  // namespace
 
-bool orient_outward(Mesh& mesh) {
+bool orient_outward(Mesh& mesh, int threads) {
     validate_mesh(mesh);
-    const MeshTopology topology = build_topology(mesh);
+    const MeshTopology topology = build_topology(mesh, threads);
     if (!topology.is_closed() || topology.inconsistent_edge_count != 0 || !(signed_volume(mesh) < 0.0)) return false;
     flip_orientation(mesh);
     return true;
@@ -109,9 +109,10 @@ int run_render(int argc, char** argv) {
     scene.background = parse_color("--background", p.get("--background"));
     const vis::RenderMode& mode = vis::render_mode_by_name(p.get("--mode"));
 
-    Mesh mesh = vis::posed_mesh(mesh_from_arguments(p), vis::parse_view_pose(p.get("--view")));
-    if (p.has("--outward")) orient_outward(mesh);
-    const vis::MeshGeometry geometry = vis::build_mesh_geometry(mesh);
+    const int threads = scene.state.threads;
+    Mesh mesh = vis::posed_mesh(mesh_from_arguments(p, threads), vis::parse_view_pose(p.get("--view")));
+    if (p.has("--outward")) orient_outward(mesh, threads);
+    const vis::MeshGeometry geometry = vis::build_mesh_geometry(mesh, threads);
     scene.mesh = &mesh;
     scene.geometry = &geometry;
     apply_scene_options(p, mode, geometry, scene);

@@ -20,7 +20,7 @@ void apply_scene_options(const ArgParser& parser, const vis::RenderMode& mode, c
                          vis::Scene& scene);
 
 // `--outward`: reverses every face of a closed, consistently oriented mesh with negative signed
-// volume. Returns whether it did.
-bool orient_outward(Mesh& mesh);
+// volume. Returns whether it did. `threads`: for building the topology (0 = all).
+bool orient_outward(Mesh& mesh, int threads = 0);
 
 }  // namespace baryviz::cli

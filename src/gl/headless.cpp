@@ -20,7 +20,7 @@ ImageRGBA8 HeadlessRenderer::render_image(const vis::Scene& scene, const vis::Re
     vis::Scene s = scene;
     std::optional<vis::MeshGeometry> owned;
     if (s.geometry == nullptr) {
-        owned = vis::build_mesh_geometry(*s.mesh);
+        owned = vis::build_mesh_geometry(*s.mesh, s.state.threads);
         s.geometry = &*owned;
     }
     ImageRGBA8 image = render(s, mode, vis::scene_camera(s));
