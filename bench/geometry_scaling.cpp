@@ -28,7 +28,7 @@
 
 #include <sys/resource.h>
 
-#if defined(BARYVIZ_HAVE_OPENMP) || defined(_OPENMP)
+#if defined(_OPENMP)
 #include <omp.h>
 #endif
 

@@ -26,7 +26,7 @@ import tempfile
 import time
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-FLAGS = ["-O3", "-DNDEBUG", "-DBARYVIZ_HAVE_OPENMP=1", "-ffp-contract=off", "-fno-fast-math", "-msse2",
+FLAGS = ["-O3", "-DNDEBUG", "-ffp-contract=off", "-fno-fast-math", "-msse2",
          "-mfpmath=sse", "-fopenmp", "-std=c++20"]
 
 

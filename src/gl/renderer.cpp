@@ -28,7 +28,7 @@ struct PreparedScene {
     PreparedScene(const vis::Scene& s, const vis::RenderMode& mode) : scene(s) {
         vis::validate_scene(scene, mode);
         if (scene.geometry == nullptr) {
-            owned = vis::build_mesh_geometry(*scene.mesh);
+            owned = vis::build_mesh_geometry(*scene.mesh, s.state.threads);
             scene.geometry = &*owned;
         }
         scene.state.viewport = {0, 0, scene.width, scene.height};

@@ -1,7 +1,6 @@
 // resolve_thread_count seen from a translation unit of the library's user: it must give the
 // library's answer, whatever the user's own macros (it is defined once, in baryviz_util). And
 // parallel_for: every index once, on the caller's number of threads.
-#undef BARYVIZ_HAVE_OPENMP  // a user's file does not have baryviz's private build macros
 #include <doctest/doctest.h>
 
 #include "baryviz/util/parallel_for.hpp"
