@@ -176,7 +176,7 @@ int run_verify(int argc, char** argv) {
             apply_scene_options(p, *mode, geometry, scene);
             if (mode->data == vis::DataUse::none && modes.size() > 1) scene.data.reset();
             vis::validate_scene(scene, *mode);
-            if (gl::find_mode_program(mode->name) == nullptr) throw InputError("no GLSL counterpart yet");
+            if (!gl::has_glsl(*mode)) throw InputError("no GLSL counterpart yet");
         } catch (const InputError& e) {
             if (modes.size() == 1) throw;
             row.skipped = e.what();

@@ -76,53 +76,27 @@ void set_edge_regions(const Program& p, const vis::Scene& scene, const vis::Mode
     p.set("per_halfedge_data", in.displayed.element == vis::Element::halfedge);
 }
 
-constexpr std::string_view kPassThrough = "pass_through.geom.glsl";
-constexpr std::string_view kWedge = "wedge.geom.glsl";
-
-const ModeProgram kPrograms[] = {
-    {"barycentric", "position.vert.glsl", kPassThrough, "barycentric.frag.glsl", "", "",
-     "PositionVertexShader / built-in barycentrics / BarycentricFragmentShader", set_debug},
-    {"primitive-id", "position.vert.glsl", "", "primitive_id.frag.glsl", "", "",
-     "PositionVertexShader / - / PrimitiveIdFragmentShader", set_debug},
-    {"depth", "position.vert.glsl", "", "depth.frag.glsl", "", "", "PositionVertexShader / - / DepthFragmentShader",
-     set_debug},
-    {"interpolate", "interpolate.vert.glsl", kPassThrough, "interpolate.frag.glsl", "InterpolateVaryings",
-     "interpolate.glsl", "InterpolateVertexShader / built-in barycentrics / InterpolateFragmentShader", set_interpolate},
-    {"flat", "surface.vert.glsl", "flat.geom.glsl", "flat.frag.glsl", "", "",
-     "FlatVertexShader / FlatGeometryShader / FlatFragmentShader", set_lighting},
-    {"gouraud", "gouraud.vert.glsl", kPassThrough, "gouraud.frag.glsl", "GouraudVaryings", "gouraud.glsl",
-     "GouraudVertexShader / built-in barycentrics / GouraudFragmentShader", set_lighting},
-    {"phong", "surface.vert.glsl", kPassThrough, "phong.frag.glsl", "SurfaceVaryings", "surface.glsl",
-     "PhongVertexShader / built-in barycentrics / PhongFragmentShader", set_lighting},
-    {"max-diagram", "region.vert.glsl", kWedge, "max_diagram.frag.glsl", "", "",
-     "RegionVertexShader / WedgeGeometryShader / MaxDiagramFragmentShader", set_region},
-    {"vertex-flat", "vertex_flat.vert.glsl", kWedge, "vertex_flat.frag.glsl", "", "",
-     "VertexFlatVertexShader / WedgeGeometryShader / VertexFlatFragmentShader", set_lighting},
-    {"curvature-constant", "curvature.vert.glsl", kWedge, "curvature_constant.frag.glsl", "", "",
-     "CurvatureVertexShader / WedgeGeometryShader / CurvatureConstantFragmentShader", set_curvature_constant, true},
-    {"curvature-gouraud", "interpolate.vert.glsl", kPassThrough, "interpolate.frag.glsl", "InterpolateVaryings",
-     "interpolate.glsl", "CurvatureGouraudVertexShader / built-in barycentrics / CurvatureGouraudFragmentShader",
-     set_curvature_gouraud},
-    {"edge-regions", "region.vert.glsl", kWedge, "edge_regions.frag.glsl", "", "",
-     "RegionVertexShader / WedgeGeometryShader / EdgeRegionsFragmentShader", set_edge_regions, true},
-    {"edge-linear", "region.vert.glsl", kWedge, "edge_linear.frag.glsl", "", "",
-     "RegionVertexShader / WedgeGeometryShader / EdgeLinearFragmentShader", set_region, true},
-    {"face-flat", "region.vert.glsl", kWedge, "face_flat.frag.glsl", "", "",
-     "RegionVertexShader / WedgeGeometryShader / FaceFlatFragmentShader", set_region, true},
-};
-
 }  // namespace
 
-std::span<const ModeProgram> mode_programs() { return kPrograms; }
+bool has_glsl(const vis::RenderMode& mode) { return !mode.glsl.vertex.empty() && !mode.glsl.fragment.empty(); }
 
-const ModeProgram* find_mode_program(std::string_view mode) {
-    for (const ModeProgram& p : kPrograms) {
-        if (p.mode == mode) return &p;
+void set_mode_uniforms(const Program& p, const vis::RenderMode& mode, const vis::Scene& scene,
+                       const vis::ModeInputs& in) {
+    switch (mode.uniforms) {
+        case vis::UniformSet::position: set_debug(p, scene, in); break;
+        case vis::UniformSet::interpolate: set_interpolate(p, scene, in); break;
+        case vis::UniformSet::curvature_gouraud: set_curvature_gouraud(p, scene, in); break;
+        case vis::UniformSet::lighting: set_lighting(p, scene, in); break;
+        case vis::UniformSet::region: set_region(p, scene, in); break;
+        case vis::UniformSet::curvature_constant: set_curvature_constant(p, scene, in); break;
+        case vis::UniformSet::edge_regions: set_edge_regions(p, scene, in); break;
     }
-    return nullptr;
+    p.set("has_per_face", mode.glsl.per_face && !in.per_face.empty());
+    p.set("per_face", 0);  // texture unit 0
 }
 
-ProgramSources program_sources(const ModeProgram& program, const vis::ColorMap& map) {
+ProgramSources program_sources(const vis::RenderMode& mode, const vis::ColorMap& map) {
+    const vis::GlslProgram& program = mode.glsl;
     ProgramSources s;
     s.vertex = program.vertex;
     s.geometry = program.geometry;

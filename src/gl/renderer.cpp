@@ -73,8 +73,8 @@ struct Renderer::State {
         glDeleteVertexArrays(1, &vertex_array);
     }
 
-    const Program& program(const ModeProgram& mode, const vis::ColorMap& map) {
-        const std::string key = std::string(mode.mode) + "/" + std::string(map.name());
+    const Program& program(const vis::RenderMode& mode, const vis::ColorMap& map) {
+        const std::string key = std::string(mode.name) + "/" + std::string(map.name());
         auto it = programs.find(key);
         if (it == programs.end()) {
             it = programs.emplace(key, std::make_unique<Program>(program_sources(mode, map), overrides)).first;
@@ -114,21 +114,18 @@ Renderer::Renderer(SourceOverrides overrides) : state_(std::make_unique<State>()
 Renderer::~Renderer() = default;
 
 void Renderer::draw(const vis::Scene& scene, const vis::RenderMode& mode, const vis::Camera& camera) {
-    const ModeProgram* mp = find_mode_program(mode.name);
-    if (mp == nullptr) throw InputError("--backend gl: mode " + std::string(mode.name) + " has no GLSL counterpart yet");
+    if (!has_glsl(mode)) throw InputError("--backend gl: mode " + std::string(mode.name) + " has no GLSL counterpart yet");
     const PreparedScene prepared(scene, mode);
     const vis::Scene& s = prepared.scene;
     const vis::ModeInputs in = vis::prepare_mode_inputs(s, camera);
 
-    const Program& program = state_->program(*mp, *in.colouring.map);
-    state_->upload(in, mp->per_face);
+    const Program& program = state_->program(mode, *in.colouring.map);
+    state_->upload(in, mode.glsl.per_face);
     apply_render_state(s.state);
     clear(s.background);
 
     program.use();
-    mp->set_uniforms(program, s, in);
-    program.set("has_per_face", mp->per_face && !in.per_face.empty());
-    program.set("per_face", 0);  // texture unit 0
+    set_mode_uniforms(program, mode, s, in);
     glBindVertexArray(state_->vertex_array);
     if (!in.indices.empty()) glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(in.indices.size()), GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);

@@ -5,6 +5,7 @@
 #include "baryviz/gl/mode_programs.hpp"
 #include "baryviz/gl/program.hpp"
 #include "baryviz/gl/shader_sources.hpp"
+#include "baryviz/gl/tolerance.hpp"
 
 #include <epoxy/gl.h>
 
@@ -14,23 +15,24 @@
 
 using namespace baryviz;
 
-TEST_CASE("every mode of the reference has a GLSL counterpart, in the same order, naming embedded files") {
-    const auto modes = vis::render_modes();
-    const auto programs = gl::mode_programs();
-    REQUIRE(programs.size() == modes.size());
+TEST_CASE("every mode of the reference has a GLSL counterpart naming embedded files, and a tolerance") {
     std::set<std::string> embedded;
     for (const gl::ShaderSourceFile& f : gl::shader_source_files()) embedded.insert(std::string(f.name));
-    for (std::size_t i = 0; i < modes.size(); ++i) {
-        CAPTURE(modes[i].name);
-        CHECK(programs[i].mode == modes[i].name);
-        CHECK(gl::find_mode_program(modes[i].name) == &programs[i]);
-        CHECK(embedded.count(std::string(programs[i].vertex)) == 1);
-        CHECK(embedded.count(std::string(programs[i].fragment)) == 1);
-        if (!programs[i].geometry.empty()) CHECK(embedded.count(std::string(programs[i].geometry)) == 1);
-        // A mode that the reference draws with data needs the colour map compiled in.
-        CHECK(static_cast<bool>(programs[i].set_uniforms));
+    for (const vis::RenderMode& mode : vis::render_modes()) {
+        CAPTURE(mode.name);
+        REQUIRE(gl::has_glsl(mode));
+        CHECK(embedded.count(std::string(mode.glsl.vertex)) == 1);
+        CHECK(embedded.count(std::string(mode.glsl.fragment)) == 1);
+        if (!mode.glsl.geometry.empty()) CHECK(embedded.count(std::string(mode.glsl.geometry)) == 1);
+        if (!mode.glsl.varyings_file.empty()) CHECK(embedded.count(std::string(mode.glsl.varyings_file)) == 1);
+        // Only pass_through.geom.glsl copies a VARYINGS struct, declared in varyings_file.
+        if (!mode.glsl.varyings.empty()) CHECK(mode.glsl.geometry == "pass_through.geom.glsl");
+        CHECK(mode.glsl.varyings.empty() == mode.glsl.varyings_file.empty());
+        CHECK(!mode.functors.empty());
+        CHECK(!mode.gpu_tolerance.reason.empty());
+        CHECK(gl::default_tolerance(mode.name).outliers_per_100px == mode.gpu_tolerance.outliers_per_100px);
     }
-    CHECK(gl::find_mode_program("no-such-mode") == nullptr);
+    CHECK(gl::default_tolerance("no-such-mode").outliers_per_100px == 0.0);
 }
 
 TEST_CASE("the embedded GLSL is ASCII and every include it names exists") {
@@ -78,18 +80,18 @@ TEST_CASE("stage assembly: version first, stage define, each include once, gener
 
 TEST_CASE("every mode's program compiles and links on llvmpipe, with every colour map") {
     BARYVIZ_REQUIRE_LLVMPIPE(renderer);
-    for (const gl::ModeProgram& mp : gl::mode_programs()) {
+    for (const vis::RenderMode& mode : vis::render_modes()) {
         for (std::string_view map : vis::colormap_names()) {
-            CAPTURE(mp.mode);
+            CAPTURE(mode.name);
             CAPTURE(map);
-            CHECK_NOTHROW(gl::Program(gl::program_sources(mp, vis::colormap_by_name(map))));
+            CHECK_NOTHROW(gl::Program(gl::program_sources(mode, vis::colormap_by_name(map))));
         }
     }
 }
 
 TEST_CASE("a GLSL error is reported with the compiler's log and the files of the stage") {
     BARYVIZ_REQUIRE_LLVMPIPE(renderer);
-    gl::ProgramSources s = gl::program_sources(*gl::find_mode_program("depth"), vis::colormap_by_name("viridis"));
+    gl::ProgramSources s = gl::program_sources(vis::render_mode_by_name("depth"), vis::colormap_by_name("viridis"));
     const gl::SourceOverrides broken = {{"depth.frag.glsl", "out vec4 color;\nvoid main() { color = undefined_thing; }\n"}};
     try {
         gl::Program program(s, broken);

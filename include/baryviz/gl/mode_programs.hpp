@@ -1,7 +1,8 @@
 #pragma once
-// The GLSL counterpart of every mode of vis::render_modes(): which stage files of
-// src/gl/shaders/ it runs, which C++ functors they stand for, and how the mode's uniforms are
-// set from the same vis::ModeInputs the reference draw function builds (vis/mode_inputs.hpp).
+// The GLSL counterpart of every mode of vis::render_modes(): its stage files of src/gl/shaders/
+// and the C++ functors they stand for are in the mode's descriptor (vis::RenderMode::glsl,
+// ::functors); here is how the mode's uniforms are set from the same vis::ModeInputs the
+// reference draw function builds (vis/mode_inputs.hpp).
 //
 // Stage for stage: a mode whose reference draw has no geometry stage (PassThroughGeometry) runs
 // pass_through.geom.glsl, which does nothing but pass the triangle on and provide what GLSL 3.30
@@ -12,35 +13,21 @@
 #include "baryviz/vis/mode_inputs.hpp"
 #include "baryviz/vis/scene.hpp"
 
-#include <span>
 #include <string_view>
 
 namespace baryviz::gl {
 
-struct ModeProgram {
-    std::string_view mode;      // vis::RenderMode::name
-    std::string_view vertex;    // stage files in src/gl/shaders/
-    std::string_view geometry;  // empty: no geometry stage
-    std::string_view fragment;
-    // pass_through.geom.glsl only: the struct of the mode's varyings and the file declaring it.
-    std::string_view varyings;
-    std::string_view varyings_file;
-    // The reference's stages, "VertexShader / GeometryShader / FragmentShader" (vis::).
-    std::string_view functors;
-    // Sets the program's uniforms (the program is in use) as the reference draw function
-    // constructs its functors; `in` is prepare_mode_inputs(scene, camera).
-    void (*set_uniforms)(const Program& program, const vis::Scene& scene, const vis::ModeInputs& in);
-    // The geometry stage reads in.per_face (wedge.geom.glsl's has_per_face / per_face).
-    bool per_face = false;
-};
+// Whether the mode has a GLSL twin (every built-in mode has: vis::RenderMode::glsl).
+bool has_glsl(const vis::RenderMode& mode);
 
-// One entry per mode, in the order of vis::render_modes().
-std::span<const ModeProgram> mode_programs();
+// The program's sources: the mode's stage files (vis::RenderMode::glsl), with the colour map's
+// table generated for `map`.
+ProgramSources program_sources(const vis::RenderMode& mode, const vis::ColorMap& map);
 
-// The entry for a mode name; nullptr when the mode has no GLSL counterpart (yet).
-const ModeProgram* find_mode_program(std::string_view mode);
-
-// The program's sources, with the colour map's table generated for `map`.
-ProgramSources program_sources(const ModeProgram& program, const vis::ColorMap& map);
+// Sets the uniforms of the mode's program (in use) as the reference draw function constructs
+// its functors (vis::RenderMode::uniforms says which way); `in` is prepare_mode_inputs(scene,
+// camera), and the per-face buffer's (has_per_face, and per_face on texture unit 0).
+void set_mode_uniforms(const Program& program, const vis::RenderMode& mode, const vis::Scene& scene,
+                       const vis::ModeInputs& in);
 
 }  // namespace baryviz::gl

@@ -21,7 +21,7 @@ struct Tolerance {
     int threshold = 0;                // T: per-channel difference counted as equal (compare.hpp)
     int position_tolerance = 0;       // P: pixels an edge may move (compare.hpp)
     double outliers_per_100px = 0.0;  // unexplained pixels allowed per 100 pixels of width + height
-    std::string_view reason;          // one line: what the differences come from
+    std::string_view reason{};        // one line: what the differences come from
 };
 
 // floor(outliers_per_100px · (width + height) / 100).

@@ -19,6 +19,7 @@
 // Each has its shaders in include/baryviz/vis/shaders/<mode>.hpp and its draw function in
 // src/vis/mode_<mode>.cpp.
 #include "baryviz/image/image.hpp"
+#include "baryviz/image/verdict.hpp"
 #include "baryviz/mesh/mesh.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/pipeline/render_state.hpp"
@@ -29,6 +30,7 @@
 #include "baryviz/vis/mesh_geometry.hpp"
 #include "baryviz/vis/value_range.hpp"
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
@@ -97,16 +99,49 @@ enum class DataUse {
 // Bit set of Element values a mode accepts (after --average-to-vertices).
 constexpr unsigned element_bit(Element e) { return 1u << static_cast<unsigned>(e); }
 
+// A mode's GLSL twin: stage files of src/gl/shaders/, which the OpenGL backend compiles and runs.
+struct GlslProgram {
+    std::string_view vertex{};
+    std::string_view geometry{};  // empty: no geometry stage
+    std::string_view fragment{};
+    // pass_through.geom.glsl only: the struct of the mode's varyings and the file declaring it.
+    std::string_view varyings{};
+    std::string_view varyings_file{};
+    bool per_face = false;  // the geometry stage reads ModeInputs::per_face (wedge.geom.glsl)
+};
+
+// Which of the OpenGL backend's uniform setters mirrors the mode's functor construction
+// (src/gl/mode_programs.cpp: one setter per way the draw functions build their functors).
+enum class UniformSet : std::uint8_t {
+    position,            // PositionVertexShader{view_projection}
+    interpolate,         // InterpolateVertexShader + InterpolateFragmentShader, source from the data
+    curvature_gouraud,   // the same, always the value (or colour) route
+    lighting,            // view_projection, phong, overlay
+    region,              // RegionVertexShader + WedgeGeometryShader + a region fragment shader
+    curvature_constant,  // region + range + corner data
+    edge_regions,        // region + halfedge data
+};
+
+// Everything about a mode in one place: what it draws and with which data (the reference),
+// its GLSL twin and how far that may be from the reference on a GPU (the OpenGL backend).
 struct RenderMode {
-    std::string_view name;
-    std::string_view summary;   // one line, for --help
-    std::string_view citation;  // where the technique is specified
-    void (*draw)(const Scene& scene, const Camera& camera, Framebuffer& fb);
+    std::string_view name{};
+    std::string_view summary{};   // one line, for --help
+    std::string_view citation{};  // where the technique is specified
+    void (*draw)(const Scene& scene, const Camera& camera, Framebuffer& fb) = nullptr;
     DataUse data = DataUse::none;
     unsigned elements = 0;             // accepted data elements (element_bit), when data != none
-    std::string_view default_data;     // the built-in quantity used when the user names none
+    std::string_view default_data{};     // the built-in quantity used when the user names none
     bool interpolated = false;         // --isolines applies
     bool regions = false;              // --borders and --antialias apply
+    bool colour_route = false;         // --interpolate colour applies
+    std::string_view functors{};         // the reference's stages: "vertex / geometry / fragment"
+    GlslProgram glsl{};
+    UniformSet uniforms = UniformSet::position;
+    // The GLSL twin against the reference, measured on Mesa's llvmpipe over every built-in shape
+    // at 128² to 512² and the overlay and data variants, about twice the worst case seen (README,
+    // "Measured differences and tolerances"): the defaults of `baryviz verify` and the gl tests.
+    Tolerance gpu_tolerance{};
 };
 
 // Every mode, in the order --help and the gallery list them.
