@@ -193,4 +193,21 @@ std::pair<int, int> parse_size(const std::string& flag, const std::string& text,
     return {static_cast<int>(w), static_cast<int>(h)};
 }
 
+std::vector<std::string> split_words(const std::string& text) {
+    std::vector<std::string> words;
+    std::istringstream in(text);
+    std::string w;
+    while (in >> w) words.push_back(w);
+    return words;
+}
+
+std::optional<std::string> option_value(const std::vector<std::string>& words, const std::string& name) {
+    std::optional<std::string> value;
+    for (std::size_t i = 0; i < words.size(); ++i) {
+        if (words[i] == name && i + 1 < words.size()) value = words[i + 1];
+        if (words[i].rfind(name + "=", 0) == 0) value = words[i].substr(name.size() + 1);
+    }
+    return value;
+}
+
 }  // namespace baryviz::cli

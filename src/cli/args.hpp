@@ -55,6 +55,11 @@ private:
     std::vector<std::string> positionals_;
 };
 
+// A command line split at whitespace (no quoting: the commands baryviz prints need none).
+std::vector<std::string> split_words(const std::string& text);
+// The value of the last `name VALUE` or `name=VALUE` in `words`, or nullopt.
+std::optional<std::string> option_value(const std::vector<std::string>& words, const std::string& name);
+
 // Parses "WxH" with both sides in [1, max_side]; throws InputError naming the flag otherwise.
 std::pair<int, int> parse_size(const std::string& flag, const std::string& text, int max_side);
 // Parses a whole decimal integer or throws InputError naming the flag.

@@ -5,6 +5,7 @@
 // Each image is what one `baryviz render` command makes; the command is printed under it.
 #include "args.hpp"
 #include "commands.hpp"
+#include "render_command.hpp"
 #include "scene_options.hpp"
 
 #include "baryviz/image/png.hpp"
@@ -42,53 +43,45 @@ struct GalleryMesh {
     Mesh mesh;
 };
 
-// One image: a mode with its data and options.
+// One image: a mode and the `baryviz render` options that make it (besides the mesh, the
+// size and the background, which the gallery adds).
 struct Shot {
     std::string key;  // file stem, unique per mesh
     std::string mode;
-    std::string data;  // built-in quantity; empty: the mode's default (or none)
-    bool average = false;
-    bool colour_route = false;
-    bool borders = false;
-    bool wireframe = false;
-    int isolines = 0;
-    bool colorbar = false;
+    std::string options;
     std::string caption;
 };
 
 // The shots, in the order of the "every mode" grid.
 std::vector<Shot> gallery_shots() {
     return {
-        {"interpolate", "interpolate", "", false, false, false, false, 0, false,
-         "interpolate (1.4): per-vertex colours (the normal) interpolated"},
-        {"flat", "flat", "", false, false, false, false, 0, false, "flat (1.5): Phong at the centroid, face normal"},
-        {"gouraud", "gouraud", "", false, false, false, false, 0, false, "gouraud (1.6): Phong per vertex, interpolated"},
-        {"phong", "phong", "", false, false, false, false, 0, false, "phong (1.3): full Phong model per fragment"},
-        {"max-diagram", "max-diagram", "", false, false, false, false, 0, false,
-         "max-diagram (3.1, listing 1): corner of the largest coordinate"},
-        {"vertex-flat", "vertex-flat", "", false, false, false, false, 0, false,
-         "vertex-flat (3.2, listings 2-4): lighting per vertex, constant on its region"},
-        {"curvature-constant", "curvature-constant", "gaussian", false, false, false, false, 0, true,
+        {"interpolate", "interpolate", "", "interpolate (1.4): per-vertex colours (the normal) interpolated"},
+        {"flat", "flat", "", "flat (1.5): Phong at the centroid, face normal"},
+        {"gouraud", "gouraud", "", "gouraud (1.6): Phong per vertex, interpolated"},
+        {"phong", "phong", "", "phong (1.3): full Phong model per fragment"},
+        {"max-diagram", "max-diagram", "", "max-diagram (3.1, listing 1): corner of the largest coordinate"},
+        {"vertex-flat", "vertex-flat", "", "vertex-flat (3.2, listings 2-4): lighting per vertex, constant on its region"},
+        {"curvature-constant", "curvature-constant", "--colorbar",
          "curvature-constant (3.4): Gaussian curvature constant per vertex region"},
-        {"curvature-gouraud", "curvature-gouraud", "gaussian", false, false, false, false, 0, true,
+        {"curvature-gouraud", "curvature-gouraud", "--colorbar",
          "curvature-gouraud (3.5): Gaussian curvature, value interpolated"},
-        {"curvature-gouraud-colour", "curvature-gouraud", "gaussian", false, true, false, false, 0, true,
+        {"curvature-gouraud-colour", "curvature-gouraud", "--interpolate colour --colorbar",
          "curvature-gouraud --interpolate colour: the thesis's route (listing 5), colours interpolated"},
-        {"curvature-constant-mean", "curvature-constant", "mean", false, false, true, false, 0, true,
+        {"curvature-constant-mean", "curvature-constant", "--data mean --borders --colorbar",
          "curvature-constant --data mean --borders: mean curvature per vertex region"},
-        {"curvature-gouraud-isolines", "curvature-gouraud", "mean", false, false, false, true, 8, true,
+        {"curvature-gouraud-isolines", "curvature-gouraud", "--data mean --wireframe --isolines 8 --colorbar",
          "curvature-gouraud --data mean --isolines 8 --wireframe"},
-        {"edge-regions", "edge-regions", "dihedral", false, false, false, false, 0, true,
+        {"edge-regions", "edge-regions", "--data dihedral --colorbar",
          "edge-regions: dihedral angle on the region of each edge"},
-        {"edge-linear", "edge-linear", "dihedral", false, false, false, false, 0, true,
+        {"edge-linear", "edge-linear", "--data dihedral --colorbar",
          "edge-linear: dihedral angle, Crouzeix-Raviart interpolant"},
-        {"edge-averaged", "interpolate", "dihedral", true, false, false, false, 0, true,
+        {"edge-averaged", "interpolate", "--data dihedral --average-to-vertices --colorbar",
          "interpolate --average-to-vertices: dihedral angle averaged to vertices, then interpolated"},
-        {"halfedge-regions", "edge-regions", "opposite-angle", false, false, true, false, 0, true,
+        {"halfedge-regions", "edge-regions", "--data opposite-angle --borders --colorbar",
          "edge-regions on halfedge data: the angle opposite each side, per face"},
-        {"corner-regions", "curvature-constant", "angle", false, false, true, false, 0, true,
+        {"corner-regions", "curvature-constant", "--data angle --borders --colorbar",
          "curvature-constant on corner data: the interior angle of each corner"},
-        {"face-flat", "face-flat", "area", false, false, false, false, 0, true, "face-flat: triangle area per face"},
+        {"face-flat", "face-flat", "--data area --colorbar", "face-flat: triangle area per face"},
     };
 }
 
@@ -166,7 +159,7 @@ std::vector<GalleryMesh> builtin_meshes(int threads) {
         std::replace_if(m.slug.begin(), m.slug.end(), [](char c) { return c == ':' || c == ',' || c == '.'; }, '_');
         m.title = s.title;
         m.input = std::string("--shape ") + s.shape + (s.tilted ? " --view tilted" : "");
-        m.mesh = vis::posed_mesh(make_shape(s.shape, threads), s.tilted ? vis::ViewPose::tilted : vis::ViewPose::front);
+        m.mesh = render_mesh(parse_render_command(split_words("render " + m.input + " -o mesh.png")), threads);
         out.push_back(std::move(m));
     }
     return out;
@@ -247,55 +240,31 @@ int run_gallery(int argc, char** argv) {
         const bool dense = gm.mesh.triangle_count() * 60 > static_cast<std::size_t>(size) * size;
         for (const Shot& shot : shots) {
             const auto t0 = std::chrono::steady_clock::now();
+            // The command printed under the image, then parsed by `render`'s own code into the
+            // scene drawn: the caption is right by construction.
+            std::vector<std::string> words = split_words("render " + gm.input + " --mode " + shot.mode + " " + shot.options);
+            if (dense) {
+                std::erase_if(words, [](const std::string& w) { return w == "--borders" || w == "--wireframe"; });
+            }
             const vis::RenderMode& mode = vis::render_mode_by_name(shot.mode);
-            vis::Scene scene;
-            scene.mesh = &gm.mesh;
-            scene.geometry = &geometry;
-            scene.width = scene.height = size;
-            scene.state.threads = threads;
-            scene.background = glm::vec4(1.0f);
-            std::string command = "baryviz render " + gm.input + " --mode " + shot.mode;
-            const std::string data = !shot.data.empty() ? shot.data : std::string(mode.default_data);
-            if (!data.empty()) {
-                scene.data = vis::builtin_data(geometry, data);
-                if (!shot.data.empty()) command += " --data " + shot.data;
+            if (option_value(words, "--data").value_or(std::string(mode.default_data)) == "dihedral") {
+                words.push_back("--range=" + format_float(edge_colouring.range.lo) + ":" +
+                                format_float(edge_colouring.range.hi));
+                words.insert(words.end(), {"--colormap", std::string(edge_colouring.map->name())});
             }
-            if (shot.average) {
-                scene.average_to_vertices = true;
-                command += " --average-to-vertices";
-            }
-            if (data == "dihedral") {
-                scene.range = vis::RangeSpec{vis::RangeMode::Explicit, 100.0, edge_colouring.range};
-                scene.colormap = std::string(edge_colouring.map->name());
-                command += " --range=" + format_float(edge_colouring.range.lo) + ":" +
-                           format_float(edge_colouring.range.hi) + " --colormap " + scene.colormap;
-            }
-            if (shot.colour_route) {
-                scene.interpolation = vis::InterpolationRoute::colour;
-                command += " --interpolate colour";
-            }
-            if (shot.borders && !dense) {
-                scene.borders = true;
-                command += " --borders";
-            }
-            if (shot.wireframe && !dense) {
-                scene.wireframe = true;
-                command += " --wireframe";
-            }
-            if (shot.isolines > 0) {
-                scene.isolines = shot.isolines;
-                command += " --isolines " + std::to_string(shot.isolines);
-            }
-            if (shot.colorbar) {
-                scene.colorbar = true;
-                command += " --colorbar";
-            }
-            command += " --background 1,1,1 --size " + std::to_string(size) + "x" + std::to_string(size);
+            words.insert(words.end(), {"--background", "1,1,1", "--size", std::to_string(size) + "x" + std::to_string(size),
+                                       "-o", shot.key + ".png"});
+            const ArgParser parser = parse_render_command(words);
+            vis::Scene scene = render_scene(parser, mode, gm.mesh, geometry);
+            scene.state.threads = threads;  // changes nothing but the speed
             const std::string file = gm.slug + "/" + shot.key + ".png";
-            command += " -o " + shot.key + ".png";
             write_png((fs::path(out) / file).string(), vis::render_image(scene, mode));
             std::string caption = shot.caption;
-            if (dense && (shot.borders || shot.wireframe)) caption += " (lines left out: the mesh is too dense at this size)";
+            const bool lines = shot.options.find("--borders") != std::string::npos ||
+                               shot.options.find("--wireframe") != std::string::npos;
+            if (dense && lines) caption += " (lines left out: the mesh is too dense at this size)";
+            std::string command = "baryviz";
+            for (const std::string& w : words) command += " " + w;
             rendered[mi].push_back({file, caption, command});
             ++done;
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

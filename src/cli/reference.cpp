@@ -82,13 +82,6 @@ std::string command_of(const ReferenceCase& c) {
     return std::string("baryviz render ") + c.arguments + " --size " + kSize + " -o " + c.name + ".png";
 }
 
-std::vector<std::string> split_words(const std::string& text) {
-    std::vector<std::string> words;
-    std::istringstream in(text);
-    std::string w;
-    while (in >> w) words.push_back(w);
-    return words;
-}
 
 // Runs a manifest command ("baryviz render ... -o NAME.png") in this process, writing the image
 // to `output` instead of NAME.png. Its "wrote" line is swallowed.

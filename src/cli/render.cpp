@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "gl_backend.hpp"
 #include "mesh_input.hpp"
+#include "render_command.hpp"
 #include "scene_options.hpp"
 
 #include "baryviz/image/png.hpp"
@@ -48,9 +49,7 @@ bool orient_outward(Mesh& mesh, int threads) {
     return true;
 }
 
-int run_render(int argc, char** argv) {
-    ArgParser p("render", "MESH|--shape S [options] -o OUT.png",
-                "Rasterizes a mesh with the bit-reproducible CPU reference pipeline and writes a PNG.");
+void add_render_options(ArgParser& p) {
     add_mesh_input_options(p);
     p.option("--mode", "MODE", "what to draw:" + mode_list(), "barycentric");
     p.option("-o", "OUT.png", "output image (written to a temporary file, then renamed)");
@@ -75,9 +74,25 @@ int run_render(int argc, char** argv) {
     p.option("--repeat", "N", "then render the same frame N more times after one warm-up frame and print the median and "
                               "minimum frame time (scene to pixels in memory, timed as bench/ times it)", "0");
     add_scene_options(p);
-    if (!p.parse(argc, argv)) return 0;
+}
 
-    const std::string out = p.get("-o");
+ArgParser parse_render_command(std::vector<std::string> words) {
+    ArgParser p("render", "", "");
+    add_render_options(p);
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(w.data());
+    p.parse(static_cast<int>(argv.size()), argv.data());
+    return p;
+}
+
+Mesh render_mesh(const ArgParser& p, int threads) {
+    Mesh mesh = vis::posed_mesh(mesh_from_arguments(p, threads), vis::parse_view_pose(p.get("--view")));
+    if (p.has("--outward")) orient_outward(mesh, threads);
+    return mesh;
+}
+
+vis::Scene render_scene(const ArgParser& p, const vis::RenderMode& mode, const Mesh& mesh,
+                        const vis::MeshGeometry& geometry) {
     const auto [width, height] = parse_size("--size", p.get("--size"), kMaxFramebufferSide);
     vis::Scene scene;
     scene.width = width;
@@ -107,22 +122,32 @@ int run_render(int argc, char** argv) {
         throw InputError("--cull: expected none, back or front, got '" + cull + "'");
     }
     scene.background = parse_color("--background", p.get("--background"));
-    const vis::RenderMode& mode = vis::render_mode_by_name(p.get("--mode"));
-
-    const int threads = scene.state.threads;
-    Mesh mesh = vis::posed_mesh(mesh_from_arguments(p, threads), vis::parse_view_pose(p.get("--view")));
-    if (p.has("--outward")) orient_outward(mesh, threads);
-    const vis::MeshGeometry geometry = vis::build_mesh_geometry(mesh, threads);
     scene.mesh = &mesh;
     scene.geometry = &geometry;
     apply_scene_options(p, mode, geometry, scene);
     if (scene.colorbar && !scene.data) throw InputError("--colorbar needs data (mode " + std::string(mode.name) + " shows none)");
+    return scene;
+}
+
+int run_render(int argc, char** argv) {
+    ArgParser p("render", "MESH|--shape S [options] -o OUT.png",
+                "Rasterizes a mesh with the bit-reproducible CPU reference pipeline and writes a PNG.");
+    add_render_options(p);
+    if (!p.parse(argc, argv)) return 0;
+
+    const std::string out = p.get("-o");
+    const vis::RenderMode& mode = vis::render_mode_by_name(p.get("--mode"));
+    const int threads = static_cast<int>(p.get_int("--threads", 0, 1024));
+    const int repeat = static_cast<int>(p.get_int("--repeat", 0, 1000000));  // checked before anything is written
+    const Mesh mesh = render_mesh(p, threads);
+    const vis::MeshGeometry geometry = vis::build_mesh_geometry(mesh, threads);
+    const vis::Scene scene = render_scene(p, mode, mesh, geometry);
     const ImageRGBA8 image = render_image_with_backend(p.get("--backend"), scene, mode);
     write_png(out, image);
     std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ", mode " << mode.name;
     if (scene.data) std::cout << ", " << vis::to_string(scene.data->element) << " data " << scene.data->name;
     std::cout << ", " << mesh.triangle_count() << " triangles)\n";
-    if (const int repeat = static_cast<int>(p.get_int("--repeat", 0, 1000000)); repeat > 0) {
+    if (repeat > 0) {
         vis::FrameFunction frame = [&] { return vis::render_image(scene, mode); };
 #ifdef BARYVIZ_HAVE_OPENGL
         std::optional<gl::HeadlessRenderer> gl_renderer;  // one context for every frame, made in the warm-up frame
