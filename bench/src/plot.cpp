@@ -12,10 +12,10 @@ namespace baryviz::bench {
 
 namespace {
 
-using Colour = std::array<std::uint8_t, 4>;
-constexpr Colour kBlack{0, 0, 0, 255}, kGrid{225, 225, 225, 255}, kGuide{150, 150, 150, 255};
+using Color = std::array<std::uint8_t, 4>;
+constexpr Color kBlack{0, 0, 0, 255}, kGrid{225, 225, 225, 255}, kGuide{150, 150, 150, 255};
 
-void dot(ImageRGBA8& image, int x, int y, int radius, const Colour& c) {
+void dot(ImageRGBA8& image, int x, int y, int radius, const Color& c) {
     for (int dy = -radius; dy <= radius; ++dy) {
         for (int dx = -radius; dx <= radius; ++dx) {
             if (dx * dx + dy * dy > radius * radius + radius) continue;
@@ -27,7 +27,7 @@ void dot(ImageRGBA8& image, int x, int y, int radius, const Colour& c) {
 }
 
 // A line of `radius`, drawn as dots along it; `dash` > 0 leaves gaps of that many pixels.
-void line(ImageRGBA8& image, double x0, double y0, double x1, double y1, int radius, const Colour& c, int dash = 0) {
+void line(ImageRGBA8& image, double x0, double y0, double x1, double y1, int radius, const Color& c, int dash = 0) {
     const double length = std::hypot(x1 - x0, y1 - y0);
     const int steps = std::max(1, static_cast<int>(std::ceil(length)));
     for (int i = 0; i <= steps; ++i) {
@@ -98,10 +98,10 @@ void draw_panel(ImageRGBA8& image, const PlotPanel& panel, int left, int top, in
     int legend_y = y0 + 10;
     for (const PlotSeries& s : panel.series) {
         for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
-            line(image, sx(s.points[i][0]), sy(s.points[i][1]), sx(s.points[i + 1][0]), sy(s.points[i + 1][1]), 1, s.colour);
+            line(image, sx(s.points[i][0]), sy(s.points[i][1]), sx(s.points[i + 1][0]), sy(s.points[i + 1][1]), 1, s.color);
         }
-        for (const auto& p : s.points) dot(image, static_cast<int>(sx(p[0])), static_cast<int>(sy(p[1])), 4, s.colour);
-        line(image, x0 + 12, legend_y + 7, x0 + 40, legend_y + 7, 1, s.colour);
+        for (const auto& p : s.points) dot(image, static_cast<int>(sx(p[0])), static_cast<int>(sy(p[1])), 4, s.color);
+        line(image, x0 + 12, legend_y + 7, x0 + 40, legend_y + 7, 1, s.color);
         vis::draw_text(image, x0 + 48, legend_y, s.name, 2, kBlack);
         legend_y += 24;
     }

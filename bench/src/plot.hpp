@@ -13,7 +13,7 @@ namespace baryviz::bench {
 
 struct PlotSeries {
     std::string name;
-    std::array<std::uint8_t, 4> colour{0, 0, 0, 255};
+    std::array<std::uint8_t, 4> color{0, 0, 0, 255};
     std::vector<std::array<double, 2>> points;  // (x, y), both > 0
 };
 

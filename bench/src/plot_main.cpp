@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
             if (f.size() > 1) {
                 int r = 0, g = 0, b = 0;
                 std::sscanf(f[1].c_str(), "%d,%d,%d", &r, &g, &b);
-                s.colour = {static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b), 255};
+                s.color = {static_cast<std::uint8_t>(r), static_cast<std::uint8_t>(g), static_cast<std::uint8_t>(b), 255};
             }
             panels.back().series.push_back(s);
         } else if (!line.empty() && !panels.empty() && !panels.back().series.empty()) {

@@ -234,7 +234,7 @@ int run_gallery(int argc, char** argv) {
         // The edge comparison shares the range of the raw edge values.
         const vis::ElementData dihedral = vis::builtin_data(geometry, "dihedral");
         vis::Scene range_scene;
-        const vis::DataColouring edge_colouring = vis::data_colouring(range_scene, dihedral);
+        const vis::DataColoring edge_coloring = vis::data_coloring(range_scene, dihedral);
 
         // Lines every few pixels hide what they outline: no borders or wireframe on dense meshes.
         const bool dense = gm.mesh.triangle_count() * 60 > static_cast<std::size_t>(size) * size;
@@ -248,9 +248,9 @@ int run_gallery(int argc, char** argv) {
             }
             const vis::RenderMode& mode = vis::render_mode_by_name(shot.mode);
             if (option_value(words, "--data").value_or(std::string(mode.default_data)) == "dihedral") {
-                words.push_back("--range=" + format_float(edge_colouring.range.lo) + ":" +
-                                format_float(edge_colouring.range.hi));
-                words.insert(words.end(), {"--colormap", std::string(edge_colouring.map->name())});
+                words.push_back("--range=" + format_float(edge_coloring.range.lo) + ":" +
+                                format_float(edge_coloring.range.hi));
+                words.insert(words.end(), {"--colormap", std::string(edge_coloring.map->name())});
             }
             words.insert(words.end(), {"--background", "1,1,1", "--size", std::to_string(size) + "x" + std::to_string(size),
                                        "-o", shot.key + ".png"});

@@ -101,7 +101,7 @@ void apply_scene_options(const ArgParser& p, const vis::RenderMode& mode, const 
     if (route == "value") {
         scene.interpolation = vis::InterpolationRoute::value;
     } else if (route == "colour" || route == "color") {
-        scene.interpolation = vis::InterpolationRoute::colour;
+        scene.interpolation = vis::InterpolationRoute::color;
     } else {
         throw InputError("--interpolate: expected value or colour, got '" + route + "'");
     }

@@ -200,7 +200,7 @@ private:
         }
         if (!mode().interpolated) scene_.isolines = 0;
         if (!mode().regions) scene_.borders = false;
-        if (scene_.interpolation == vis::InterpolationRoute::colour && !(mode().name == "interpolate" || mode().name == "curvature-gouraud")) {
+        if (scene_.interpolation == vis::InterpolationRoute::color && !(mode().name == "interpolate" || mode().name == "curvature-gouraud")) {
             scene_.interpolation = vis::InterpolationRoute::value;
         }
         initialised_ = true;

@@ -26,10 +26,10 @@ ImageRGBA8 HeadlessRenderer::render_image(const vis::Scene& scene, const vis::Re
     ImageRGBA8 image = render(s, mode, vis::scene_camera(s));
     if (!s.colorbar || !s.data) return image;
     const vis::ElementData shown = vis::displayed_data(s, *s.geometry);
-    const vis::DataColouring colouring = vis::data_colouring(s, shown);
+    const vis::DataColoring coloring = vis::data_coloring(s, shown);
     vis::ColorBar bar;
-    bar.map = colouring.map;
-    bar.range = colouring.range;
+    bar.map = coloring.map;
+    bar.range = coloring.range;
     bar.values = shown.values;
     bar.title = shown.name;
     bar.background = s.background;

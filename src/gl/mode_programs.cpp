@@ -14,8 +14,8 @@ namespace {
 int glsl_source(vis::InterpolateSource s) {
     switch (s) {
         case vis::InterpolateSource::value: return 0;          // kSourceValue
-        case vis::InterpolateSource::vertex_colour: return 1;  // kSourceVertexColour
-        case vis::InterpolateSource::buffer_colour: return 2;  // kSourceBufferColour
+        case vis::InterpolateSource::vertex_color: return 1;  // kSourceVertexColor
+        case vis::InterpolateSource::buffer_color: return 2;  // kSourceBufferColor
     }
     return 0;
 }
@@ -33,16 +33,16 @@ void set_interpolate_with(const Program& p, const vis::ModeInputs& in, vis::Inte
 }
 
 void set_interpolate(const Program& p, const vis::Scene& scene, const vis::ModeInputs& in) {
-    const vis::InterpolateSource source = !in.has_data ? vis::InterpolateSource::buffer_colour
-                                          : scene.interpolation == vis::InterpolationRoute::colour
-                                              ? vis::InterpolateSource::vertex_colour
+    const vis::InterpolateSource source = !in.has_data ? vis::InterpolateSource::buffer_color
+                                          : scene.interpolation == vis::InterpolationRoute::color
+                                              ? vis::InterpolateSource::vertex_color
                                               : vis::InterpolateSource::value;
     set_interpolate_with(p, in, source);
 }
 
 void set_curvature_gouraud(const Program& p, const vis::Scene& scene, const vis::ModeInputs& in) {
     set_interpolate_with(p, in,
-                         scene.interpolation == vis::InterpolationRoute::colour ? vis::InterpolateSource::vertex_colour
+                         scene.interpolation == vis::InterpolationRoute::color ? vis::InterpolateSource::vertex_color
                                                                                 : vis::InterpolateSource::value);
 }
 
@@ -105,8 +105,8 @@ ProgramSources program_sources(const vis::RenderMode& mode, const vis::ColorMap&
     s.generated["mode_varyings.glsl"] =
         program.varyings_file.empty() ? "" : "#include \"" + std::string(program.varyings_file) + "\"\n";
     s.generated["colormap_table.glsl"] =
-        vis::glsl_colormap_function(map, "colour_map_at") + "const int colour_map_normalisation = " +
-        (map.normalisation() == vis::Normalisation::ZeroCentred ? "kZeroCentred" : "kLinear") + ";\n";
+        vis::glsl_colormap_function(map, "color_map_at") + "const int color_map_normalization = " +
+        (map.normalization() == vis::Normalization::zero_centered ? "kZeroCentered" : "kLinear") + ";\n";
     return s;
 }
 

@@ -61,7 +61,7 @@ struct Renderer::State {
         attribute(0, 3, offsetof(vis::SurfaceVertex, position));
         attribute(1, 3, offsetof(vis::SurfaceVertex, normal));
         attribute(2, 1, offsetof(vis::SurfaceVertex, value));
-        attribute(3, 3, offsetof(vis::SurfaceVertex, colour));
+        attribute(3, 3, offsetof(vis::SurfaceVertex, color));
         glBindVertexArray(0);
     }
     ~State() {
@@ -119,7 +119,7 @@ void Renderer::draw(const vis::Scene& scene, const vis::RenderMode& mode, const 
     const vis::Scene& s = prepared.scene;
     const vis::ModeInputs in = vis::prepare_mode_inputs(s, camera);
 
-    const Program& program = state_->program(mode, *in.colouring.map);
+    const Program& program = state_->program(mode, *in.coloring.map);
     state_->upload(in, mode.glsl.per_face);
     apply_render_state(s.state);
     clear(s.background);

@@ -29,14 +29,14 @@ void set_uniform(const Program& p, const std::string& name, const vis::PhongUnif
 void set_uniform(const Program& p, const std::string& name, const vis::OverlayUniforms& u) {
     p.set(name + ".wireframe", u.wireframe);
     p.set(name + ".wireframe_width", u.wireframe_width);
-    p.set(name + ".wireframe_colour", u.wireframe_colour);
+    p.set(name + ".wireframe_color", u.wireframe_color);
     p.set(name + ".borders", u.borders);
     p.set(name + ".border_width", u.border_width);
-    p.set(name + ".border_colour", u.border_colour);
+    p.set(name + ".border_color", u.border_color);
     p.set(name + ".antialias", u.antialias);
     p.set(name + ".isolines", u.isolines);
     p.set(name + ".isoline_width", u.isoline_width);
-    p.set(name + ".isoline_colour", u.isoline_colour);
+    p.set(name + ".isoline_color", u.isoline_color);
     p.set(name + ".isoline_opacity", u.isoline_opacity);
     set_uniform(p, name + ".range", u.range);
 }

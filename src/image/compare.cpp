@@ -38,8 +38,8 @@ bool matches_in_window(const std::uint8_t* value, const ImageRGBA8& image, int x
     return false;
 }
 
-void set_pixel(ImageRGBA8& image, int x, int row, const std::array<std::uint8_t, 4>& colour) {
-    std::memcpy(image.at(x, row), colour.data(), 4);
+void set_pixel(ImageRGBA8& image, int x, int row, const std::array<std::uint8_t, 4>& color) {
+    std::memcpy(image.at(x, row), color.data(), 4);
 }
 
 void check_inputs(const ImageRGBA8& a, const ImageRGBA8& b, const CompareOptions& options) {

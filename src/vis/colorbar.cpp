@@ -19,11 +19,11 @@ using Rgba = std::array<std::uint8_t, 4>;
 
 Rgba rgba8(const glm::vec3& c) { return {unorm8_from_float(c.x), unorm8_from_float(c.y), unorm8_from_float(c.z), 255}; }
 
-void fill(ImageRGBA8& image, int x0, int y0, int x1, int y1, const Rgba& colour) {
+void fill(ImageRGBA8& image, int x0, int y0, int x1, int y1, const Rgba& color) {
     for (int y = std::max(y0, 0); y < std::min(y1, image.height); ++y) {
         for (int x = std::max(x0, 0); x < std::min(x1, image.width); ++x) {
             std::uint8_t* p = image.at(x, y);
-            for (int c = 0; c < 4; ++c) p[c] = colour[c];
+            for (int c = 0; c < 4; ++c) p[c] = color[c];
         }
     }
 }

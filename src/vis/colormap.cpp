@@ -31,17 +31,17 @@ glm::vec3 ColorMap::at(float t) const {
     return {g * a[0] + f * b[0], g * a[1] + f * b[1], g * a[2] + f * b[2]};
 }
 
-float ColorMap::normalise(float v, ValueRange range) const {
+float ColorMap::normalize(float v, ValueRange range) const {
     if (v != v) return v;  // NaN stays NaN: the no-data colour
     const float lo = range.lo;
     const float hi = range.hi;
-    if (normalisation_ == Normalisation::Linear) {
+    if (normalization_ == Normalization::linear) {
         if (!(lo < hi)) return 0.5f;
         if (v <= lo) return 0.0f;
         if (v >= hi) return 1.0f;
         return (v - lo) / (hi - lo);
     }
-    // ZeroCentred: clamp to [lo, hi] first, so that v < 0 implies lo < 0 and v > 0 implies hi > 0.
+    // ZeroCentered: clamp to [lo, hi] first, so that v < 0 implies lo < 0 and v > 0 implies hi > 0.
     if (v < lo) v = lo;
     if (v > hi) v = hi;
     if (v < 0.0f) return 0.5f - 0.5f * (v / lo);
@@ -49,7 +49,7 @@ float ColorMap::normalise(float v, ValueRange range) const {
     return 0.5f;
 }
 
-glm::vec3 ColorMap::map(float value, ValueRange range) const { return at(normalise(value, range)); }
+glm::vec3 ColorMap::map(float value, ValueRange range) const { return at(normalize(value, range)); }
 
 namespace {
 
@@ -59,13 +59,13 @@ const ColorMap* all_maps() {
     static const ColorMap maps[] = {
         ColorMap("thesis",
                  "Thesis listing 5: red at the minimum, green at 0, blue at the maximum, linear in RGB",
-                 Normalisation::ZeroCentred, tables::thesis()),
+                 Normalization::zero_centered, tables::thesis()),
         ColorMap("viridis", "viridis: Smith, van der Walt & Firing (2015), matplotlib table, CC0",
-                 Normalisation::Linear, tables::viridis()),
+                 Normalization::linear, tables::viridis()),
         ColorMap("turbo", "Turbo: Mikhailov (2019), Google's turbo_srgb_floats, Apache-2.0",
-                 Normalisation::Linear, tables::turbo()),
+                 Normalization::linear, tables::turbo()),
         ColorMap("coolwarm", "cool-warm: Moreland (2009), diverging, table CoolWarmFloat33",
-                 Normalisation::Linear, tables::coolwarm()),
+                 Normalization::linear, tables::coolwarm()),
     };
     return maps;
 }

@@ -40,7 +40,7 @@ ModeInputs prepare_mode_inputs(const Scene& scene, const Camera& camera) {
 
     in.has_data = scene.data.has_value();
     if (in.has_data) in.displayed = displayed_data(scene, g);
-    in.colouring = data_colouring(scene, in.displayed);
+    in.coloring = data_coloring(scene, in.displayed);
 
     const int threads = scene.state.threads;
     const long long nv = static_cast<long long>(mesh.positions.size());
@@ -51,7 +51,7 @@ ModeInputs prepare_mode_inputs(const Scene& scene, const Camera& camera) {
         out.position = glm::vec3(mesh.positions[v]);
         out.normal = glm::vec3(g.curvature.vertex_normal[v]);
         out.value = vertex_values ? in.displayed.values[v] : std::numeric_limits<float>::quiet_NaN();
-        out.colour = 0.5f + 0.5f * out.normal;
+        out.color = 0.5f + 0.5f * out.normal;
     });
     const long long nf = static_cast<long long>(mesh.triangles.size());
     in.indices.resize(static_cast<std::size_t>(3 * nf));
@@ -69,10 +69,10 @@ ModeInputs prepare_mode_inputs(const Scene& scene, const Camera& camera) {
     in.overlay.borders = scene.borders;
     in.overlay.antialias = scene.antialias;
     in.overlay.isolines = scene.isolines;
-    in.overlay.range = in.colouring.range;
+    in.overlay.range = in.coloring.range;
 
-    in.data.map = in.colouring.map;
-    in.data.range = in.colouring.range;
+    in.data.map = in.coloring.map;
+    in.data.range = in.coloring.range;
     in.data.lit = scene.lit;
     in.data.phong = in.phong;
     in.data.overlay = in.overlay;

@@ -9,8 +9,8 @@ namespace baryviz::vis::modes {
 
 void draw_interpolate(const Scene& scene, const Camera& camera, Framebuffer& fb) {
     const ModeInputs in = prepare_mode_inputs(scene, camera);
-    const InterpolateSource source = !in.has_data ? InterpolateSource::buffer_colour
-                                     : scene.interpolation == InterpolationRoute::colour ? InterpolateSource::vertex_colour
+    const InterpolateSource source = !in.has_data ? InterpolateSource::buffer_color
+                                     : scene.interpolation == InterpolationRoute::color ? InterpolateSource::vertex_color
                                                                                          : InterpolateSource::value;
     draw(fb, scene.state, InterpolateVertexShader{in.view_projection, source, in.data.map, in.data.range},
          InterpolateFragmentShader{in.data, source}, std::span<const SurfaceVertex>(in.vertices),

@@ -88,7 +88,7 @@ const RenderMode kModes[] = {
      .data = DataUse::optional,
      .elements = kVertex,
      .interpolated = true,
-     .colour_route = true,
+     .color_route = true,
      .functors = "InterpolateVertexShader / built-in barycentrics / InterpolateFragmentShader",
      .glsl = {"interpolate.vert.glsl", kPassThrough, "interpolate.frag.glsl", "InterpolateVaryings", "interpolate.glsl"},
      .uniforms = UniformSet::interpolate,
@@ -155,7 +155,7 @@ const RenderMode kModes[] = {
      .elements = kVertex,
      .default_data = "gaussian",
      .interpolated = true,
-     .colour_route = true,
+     .color_route = true,
      .functors = "CurvatureGouraudVertexShader / built-in barycentrics / CurvatureGouraudFragmentShader",
      .glsl = {"interpolate.vert.glsl", kPassThrough, "interpolate.frag.glsl", "InterpolateVaryings", "interpolate.glsl"},
      .uniforms = UniformSet::curvature_gouraud,
@@ -252,10 +252,10 @@ ImageRGBA8 render_image(const Scene& scene, const RenderMode& mode) {
     ImageRGBA8 image = std::move(fb).take_rgba8(scene.state.threads);
     if (!scene.colorbar || !scene.data) return image;
     const ElementData shown = displayed_data(p.scene, *p.scene.geometry);
-    const DataColouring colouring = data_colouring(p.scene, shown);
+    const DataColoring coloring = data_coloring(p.scene, shown);
     ColorBar bar;
-    bar.map = colouring.map;
-    bar.range = colouring.range;
+    bar.map = coloring.map;
+    bar.range = coloring.range;
     bar.values = shown.values;
     bar.title = shown.name;
     bar.background = scene.background;

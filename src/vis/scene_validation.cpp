@@ -53,7 +53,7 @@ void validate_scene(const Scene& scene, const RenderMode& mode) {
                          "edge-linear), not to " + name);
     }
     if (scene.isolines > 0 && !scene.data) throw InputError("--isolines needs data");
-    if (scene.interpolation == InterpolationRoute::colour && !mode.colour_route) {
+    if (scene.interpolation == InterpolationRoute::color && !mode.color_route) {
         throw InputError("--interpolate colour applies to interpolate and curvature-gouraud, not to " + name);
     }
     if (scene.borders && !mode.regions) throw InputError("--borders applies to the region modes, not to " + name);

@@ -30,13 +30,13 @@ std::string printable(std::string_view text) {
 
 struct FontVertex {
     float x, y, z;
-    unsigned char colour[4];
+    unsigned char color[4];
 };
 
 }  // namespace
 
 void draw_text(ImageRGBA8& image, int x, int top, std::string_view text, int scale,
-               const std::array<std::uint8_t, 4>& colour) {
+               const std::array<std::uint8_t, 4>& color) {
     if (text.empty() || scale < 1) return;
     std::string buffer = printable(text);
     // About 270 bytes a character (stb_easy_font's documentation); 4 vertices a quad.
@@ -54,7 +54,7 @@ void draw_text(ImageRGBA8& image, int x, int top, std::string_view text, int sca
         for (int row = std::max(y0, 0); row < std::min(y1, image.height); ++row) {
             for (int col = std::max(x0, 0); col < std::min(x1, image.width); ++col) {
                 std::uint8_t* p = image.at(col, row);
-                for (int c = 0; c < 4; ++c) p[c] = colour[c];
+                for (int c = 0; c < 4; ++c) p[c] = color[c];
             }
         }
     }

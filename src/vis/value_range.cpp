@@ -35,11 +35,11 @@ bool parse_number(std::string_view s, double& out) {
     return res.ec == std::errc() && res.ptr == s.data() + s.size();
 }
 
-constexpr double k_float_max = static_cast<double>(std::numeric_limits<float>::max());
+constexpr double kFloatMax = static_cast<double>(std::numeric_limits<float>::max());
 
 // v as a float, with magnitudes beyond float range clamped to +-FLT_MAX (the plain conversion
 // would be undefined behaviour there).
-float to_float(double v) { return static_cast<float>(std::clamp(v, -k_float_max, k_float_max)); }
+float to_float(double v) { return static_cast<float>(std::clamp(v, -kFloatMax, kFloatMax)); }
 
 // Shortest text that reads back to the same value.
 template <class T>
@@ -83,13 +83,13 @@ Scan scan(std::span<const T> values) {
 ComputedRange from_finite(const RangeSpec& spec, const std::vector<double>& v) {
     ComputedRange r;
     r.used = v.size();
-    if (spec.mode == RangeMode::Explicit) {
+    if (spec.mode == RangeMode::fixed) {
         r.range = spec.explicit_range;
         return r;
     }
     if (v.empty()) {
         r.fallback = true;
-        r.range = spec.mode == RangeMode::MinMax ? ValueRange{0.0f, 1.0f} : ValueRange{-1.0f, 1.0f};
+        r.range = spec.mode == RangeMode::min_max ? ValueRange{0.0f, 1.0f} : ValueRange{-1.0f, 1.0f};
         return r;
     }
     double lo = v[0], hi = v[0], max_abs = 0.0;
@@ -99,7 +99,7 @@ ComputedRange from_finite(const RangeSpec& spec, const std::vector<double>& v) {
         max_abs = std::max(max_abs, std::fabs(x));
     }
     switch (spec.mode) {
-        case RangeMode::MinMax:
+        case RangeMode::min_max:
             if (lo == hi) {
                 const double d = std::max(std::fabs(lo), 1.0);
                 r.fallback = true;
@@ -108,7 +108,7 @@ ComputedRange from_finite(const RangeSpec& spec, const std::vector<double>& v) {
             }
             r.range = {float_down(lo), float_up(hi)};
             break;
-        case RangeMode::Symmetric: {
+        case RangeMode::symmetric: {
             double m = max_abs;
             if (m == 0.0) {
                 m = 1.0;
@@ -118,7 +118,7 @@ ComputedRange from_finite(const RangeSpec& spec, const std::vector<double>& v) {
             r.range = {-mf, mf};
             break;
         }
-        case RangeMode::Percentile: {
+        case RangeMode::percentile: {
             std::vector<double> a(v.size());
             std::transform(v.begin(), v.end(), a.begin(), [](double x) { return std::fabs(x); });
             double q = percentile_linear(a, spec.percentile);
@@ -138,7 +138,7 @@ ComputedRange from_finite(const RangeSpec& spec, const std::vector<double>& v) {
             }
             break;
         }
-        case RangeMode::Explicit:
+        case RangeMode::fixed:
             break;
     }
     return r;
@@ -149,11 +149,11 @@ ComputedRange from_finite(const RangeSpec& spec, const std::vector<double>& v) {
 RangeSpec parse_range_spec(std::string_view text) {
     RangeSpec spec;
     if (text == "min-max") {
-        spec.mode = RangeMode::MinMax;
+        spec.mode = RangeMode::min_max;
         return spec;
     }
     if (text == "symmetric") {
-        spec.mode = RangeMode::Symmetric;
+        spec.mode = RangeMode::symmetric;
         return spec;
     }
     constexpr std::string_view prefix = "percentile:";
@@ -161,7 +161,7 @@ RangeSpec parse_range_spec(std::string_view text) {
         double p = 0.0;
         if (!parse_number(text.substr(prefix.size()), p)) bad_range(text, "P is not a number");
         if (!(p > 0.0 && p <= 100.0)) bad_range(text, "P must be in (0, 100]");
-        spec.mode = RangeMode::Percentile;
+        spec.mode = RangeMode::percentile;
         spec.percentile = p;
         return spec;
     }
@@ -175,24 +175,24 @@ RangeSpec parse_range_spec(std::string_view text) {
         bad_range(text, "A and B must be numbers");
     }
     if (!std::isfinite(a) || !std::isfinite(b)) bad_range(text, "A and B must be finite");
-    if (std::fabs(a) > k_float_max || std::fabs(b) > k_float_max) {
+    if (std::fabs(a) > kFloatMax || std::fabs(b) > kFloatMax) {
         bad_range(text, "A and B exceed single precision");
     }
     const float af = static_cast<float>(a);
     const float bf = static_cast<float>(b);
     if (!(a < b)) bad_range(text, "A must be less than B");
     if (!(af < bf)) bad_range(text, "A and B are equal in single precision");
-    spec.mode = RangeMode::Explicit;
+    spec.mode = RangeMode::fixed;
     spec.explicit_range = {af, bf};
     return spec;
 }
 
 std::string to_string(const RangeSpec& spec) {
     switch (spec.mode) {
-        case RangeMode::MinMax: return "min-max";
-        case RangeMode::Symmetric: return "symmetric";
-        case RangeMode::Percentile: return "percentile:" + number_text(spec.percentile);
-        case RangeMode::Explicit:
+        case RangeMode::min_max: return "min-max";
+        case RangeMode::symmetric: return "symmetric";
+        case RangeMode::percentile: return "percentile:" + number_text(spec.percentile);
+        case RangeMode::fixed:
             return number_text(spec.explicit_range.lo) + ":" + number_text(spec.explicit_range.hi);
     }
     return "min-max";

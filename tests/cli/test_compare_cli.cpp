@@ -26,9 +26,9 @@ using baryviz::test::ScratchDir;
 
 Run run_compare(const std::string& arguments) { return baryviz::test::run_baryviz("compare " + arguments); }
 
-ImageRGBA8 filled(int width, int height, std::array<std::uint8_t, 4> colour) {
+ImageRGBA8 filled(int width, int height, std::array<std::uint8_t, 4> color) {
     ImageRGBA8 image(width, height);
-    for (int i = 0; i < width * height; ++i) std::memcpy(image.pixels.data() + 4 * i, colour.data(), 4);
+    for (int i = 0; i < width * height; ++i) std::memcpy(image.pixels.data() + 4 * i, color.data(), 4);
     return image;
 }
 

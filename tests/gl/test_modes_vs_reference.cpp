@@ -113,7 +113,7 @@ TEST_CASE("data on every element, every colour map, ranges and the colour route 
         const vis::RenderMode& mode = vis::render_mode_by_name(name);
         vis::Scene s = shape.scene(mode, 128, 128);
         s.data = vis::builtin_data(shape.geometry, "gaussian");
-        s.interpolation = vis::InterpolationRoute::colour;
+        s.interpolation = vis::InterpolationRoute::color;
         check_within(test::judge_scene(*renderer, s, mode), std::string(name) + " colour route");
         vis::Scene averaged = shape.scene(mode, 128, 128);
         averaged.data = vis::builtin_data(shape.geometry, "dihedral");

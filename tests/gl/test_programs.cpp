@@ -59,7 +59,7 @@ TEST_CASE("stage assembly: version first, stage define, each include once, gener
     gl::ProgramSources s;
     s.vertex = "position.vert.glsl";
     s.fragment = "barycentric.frag.glsl";
-    s.generated["colormap_table.glsl"] = "const int colour_map_normalisation = kLinear;\nvec3 colour_map_at(float t) { return vec3(t); }\n";
+    s.generated["colormap_table.glsl"] = "const int color_map_normalization = kLinear;\nvec3 color_map_at(float t) { return vec3(t); }\n";
     const std::string text = gl::assemble_stage(GL_VERTEX_SHADER, "position.vert.glsl", s);
     CHECK(text.rfind("#version 330 core\n#define BARYVIZ_VERTEX_STAGE 1\n", 0) == 0);
     CHECK(text.find("#include") == std::string::npos);
@@ -68,7 +68,7 @@ TEST_CASE("stage assembly: version first, stage define, each include once, gener
     const std::size_t first = text.find(marker);
     REQUIRE(first != std::string::npos);
     CHECK(text.find(marker, first + 1) == std::string::npos);
-    CHECK(text.find("vec3 colour_map_at(float t) { return vec3(t); }") != std::string::npos);
+    CHECK(text.find("vec3 color_map_at(float t) { return vec3(t); }") != std::string::npos);
 
     const gl::SourceOverrides overrides = {{"position.vert.glsl", "void main() { gl_Position = vec4(0.0); }\n"}};
     const std::string replaced = gl::assemble_stage(GL_VERTEX_SHADER, "position.vert.glsl", s, overrides);

@@ -13,20 +13,20 @@ using baryviz::ImageRGBA8;
 
 namespace {
 
-using Colour = std::array<std::uint8_t, 4>;
+using Color = std::array<std::uint8_t, 4>;
 
-ImageRGBA8 filled(int width, int height, Colour colour) {
+ImageRGBA8 filled(int width, int height, Color color) {
     ImageRGBA8 image(width, height);
     for (int row = 0; row < height; ++row) {
-        for (int x = 0; x < width; ++x) std::memcpy(image.at(x, row), colour.data(), 4);
+        for (int x = 0; x < width; ++x) std::memcpy(image.at(x, row), color.data(), 4);
     }
     return image;
 }
 
-void set(ImageRGBA8& image, int x, int row, Colour colour) { std::memcpy(image.at(x, row), colour.data(), 4); }
+void set(ImageRGBA8& image, int x, int row, Color color) { std::memcpy(image.at(x, row), color.data(), 4); }
 
-Colour get(const ImageRGBA8& image, int x, int row) {
-    Colour c;
+Color get(const ImageRGBA8& image, int x, int row) {
+    Color c;
     std::memcpy(c.data(), image.at(x, row), 4);
     return c;
 }
@@ -40,10 +40,10 @@ ImageRGBA8 edge_image(int width, int height, int edge) {
     return image;
 }
 
-int count_mask(const CompareResult& r, Colour colour) {
+int count_mask(const CompareResult& r, Color color) {
     int n = 0;
     for (int row = 0; row < r.error_mask.height; ++row) {
-        for (int x = 0; x < r.error_mask.width; ++x) n += get(r.error_mask, x, row) == colour ? 1 : 0;
+        for (int x = 0; x < r.error_mask.width; ++x) n += get(r.error_mask, x, row) == color ? 1 : 0;
     }
     return n;
 }
@@ -100,8 +100,8 @@ TEST_CASE("compare: a single changed pixel") {
     const auto& p = r.first_differing_pixels[0];
     CHECK(p.x == 3);
     CHECK(p.row == 1);
-    CHECK(p.a == Colour{100, 100, 100, 255});
-    CHECK(p.b == Colour{112, 95, 100, 255});
+    CHECK(p.a == Color{100, 100, 100, 255});
+    CHECK(p.b == Color{112, 95, 100, 255});
     CHECK(p.max_difference == 12);
     CHECK_FALSE(p.explained_by_position);
     CHECK(r.unexplained_pixels == 1);

@@ -78,13 +78,13 @@ inline void put_chunk(std::vector<std::uint8_t>& out, const char type[4], const 
 
 // A PNG of the given header whose image data is `scanlines` (each row: filter byte 0, then the
 // samples), zlib-wrapped in stored blocks. `width`/`height` go into IHDR unchecked.
-inline std::vector<std::uint8_t> make_png(std::uint32_t width, std::uint32_t height, int bit_depth, int colour_type,
+inline std::vector<std::uint8_t> make_png(std::uint32_t width, std::uint32_t height, int bit_depth, int color_type,
                                           const std::vector<std::uint8_t>& scanlines) {
     std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
     std::vector<std::uint8_t> ihdr;
     put_be32(ihdr, width);
     put_be32(ihdr, height);
-    ihdr.insert(ihdr.end(), {static_cast<std::uint8_t>(bit_depth), static_cast<std::uint8_t>(colour_type), 0, 0, 0});
+    ihdr.insert(ihdr.end(), {static_cast<std::uint8_t>(bit_depth), static_cast<std::uint8_t>(color_type), 0, 0, 0});
     put_chunk(png, "IHDR", ihdr);
 
     std::vector<std::uint8_t> zlib = {0x78, 0x01};

@@ -158,9 +158,9 @@ TEST_CASE("README's listing draws the max diagram: every pixel is one of the thr
          std::span<const ::VertexShader::Input>(vertices), std::span<const std::uint32_t>(indices));
     const ImageRGBA8 image = fb.read_rgba8();
     const auto& rgba = image.pixels;
-    std::set<std::uint32_t> colours;
+    std::set<std::uint32_t> colors;
     for (std::size_t i = 0; i < rgba.size(); i += 4) {
-        colours.insert(std::uint32_t{rgba[i]} << 16 | std::uint32_t{rgba[i + 1]} << 8 | rgba[i + 2]);
+        colors.insert(std::uint32_t{rgba[i]} << 16 | std::uint32_t{rgba[i + 1]} << 8 | rgba[i + 2]);
     }
-    CHECK(colours == std::set<std::uint32_t>{0x000000, 0xFF0000, 0x00FF00, 0x0000FF});  // background and the three
+    CHECK(colors == std::set<std::uint32_t>{0x000000, 0xFF0000, 0x00FF00, 0x0000FF});  // background and the three
 }

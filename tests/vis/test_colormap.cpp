@@ -120,29 +120,29 @@ TEST_CASE("t outside [0,1] is clamped and NaN gives the no-data grey") {
         check_close(m.at(inf_f), m.at(1.0f), 0.0f);
         check_close(m.at(nan_f), {0.5f, 0.5f, 0.5f}, 0.0f);
         check_close(m.map(nan_f, {-1.0f, 1.0f}), baryviz::vis::no_data_color, 0.0f);
-        CHECK(std::isnan(m.normalise(nan_f, {-1.0f, 1.0f})));
+        CHECK(std::isnan(m.normalize(nan_f, {-1.0f, 1.0f})));
     }
 }
 
 TEST_CASE("linear maps normalise t = (v - lo) / (hi - lo) and clamp values outside the range") {
     const ColorMap& m = colormap_by_name("viridis");
     const ValueRange r{2.0f, 6.0f};
-    CHECK(m.normalise(2.0f, r) == 0.0f);
-    CHECK(m.normalise(3.0f, r) == 0.25f);
-    CHECK(m.normalise(6.0f, r) == 1.0f);
-    CHECK(m.normalise(-100.0f, r) == 0.0f);
-    CHECK(m.normalise(100.0f, r) == 1.0f);
-    CHECK(m.normalise(inf_f, r) == 1.0f);
-    CHECK(m.normalise(-inf_f, r) == 0.0f);
+    CHECK(m.normalize(2.0f, r) == 0.0f);
+    CHECK(m.normalize(3.0f, r) == 0.25f);
+    CHECK(m.normalize(6.0f, r) == 1.0f);
+    CHECK(m.normalize(-100.0f, r) == 0.0f);
+    CHECK(m.normalize(100.0f, r) == 1.0f);
+    CHECK(m.normalize(inf_f, r) == 1.0f);
+    CHECK(m.normalize(-inf_f, r) == 0.0f);
     check_close(m.map(4.0f, r), m.at(0.5f), 0.0f);
     // A degenerate range maps everything to the middle, never to NaN.
-    CHECK(m.normalise(5.0f, {1.0f, 1.0f}) == 0.5f);
-    CHECK(m.normalise(5.0f, {3.0f, 1.0f}) == 0.5f);
+    CHECK(m.normalize(5.0f, {1.0f, 1.0f}) == 0.5f);
+    CHECK(m.normalize(5.0f, {3.0f, 1.0f}) == 0.5f);
 }
 
 TEST_CASE("thesis: minimum -> red, 0 -> green, maximum -> blue") {
     const ColorMap& m = colormap_by_name("thesis");
-    CHECK(m.normalisation() == baryviz::vis::Normalisation::ZeroCentred);
+    CHECK(m.normalization() == baryviz::vis::Normalization::zero_centered);
     const ValueRange r{-2.0f, 8.0f};
     check_close(m.map(-2.0f, r), {1.0f, 0.0f, 0.0f}, 0.0f);
     check_close(m.map(0.0f, r), {0.0f, 1.0f, 0.0f}, 0.0f);
@@ -182,13 +182,13 @@ TEST_CASE("thesis: colours mix monotonically on each side of 0") {
 
 TEST_CASE("thesis: a range that does not straddle 0 uses one half of the map") {
     const ColorMap& m = colormap_by_name("thesis");
-    CHECK(m.normalise(2.0f, {2.0f, 5.0f}) == doctest::Approx(0.7f));
-    CHECK(m.normalise(5.0f, {2.0f, 5.0f}) == 1.0f);
-    CHECK(m.normalise(-4.0f, {-4.0f, -1.0f}) == 0.0f);
-    CHECK(m.normalise(-1.0f, {-4.0f, -1.0f}) == doctest::Approx(0.375f));
+    CHECK(m.normalize(2.0f, {2.0f, 5.0f}) == doctest::Approx(0.7f));
+    CHECK(m.normalize(5.0f, {2.0f, 5.0f}) == 1.0f);
+    CHECK(m.normalize(-4.0f, {-4.0f, -1.0f}) == 0.0f);
+    CHECK(m.normalize(-1.0f, {-4.0f, -1.0f}) == doctest::Approx(0.375f));
     // lo = 0 and a negative value: clamped to 0, green, and no division by zero.
-    CHECK(m.normalise(-1.0f, {0.0f, 1.0f}) == 0.5f);
-    CHECK(m.normalise(1.0f, {-1.0f, 0.0f}) == 0.5f);
+    CHECK(m.normalize(-1.0f, {0.0f, 1.0f}) == 0.5f);
+    CHECK(m.normalize(1.0f, {-1.0f, 0.0f}) == 0.5f);
 }
 
 TEST_CASE("colormap_by_name knows every listed name and rejects others with the list") {

@@ -92,14 +92,14 @@ TEST_CASE("interpolate --interpolate colour: the vertex colours are mixed, not t
     scene.colormap = "coolwarm";
     scene.range = vis::parse_range_spec("-1:1");
     const test::WindowImage by_value = test::render_window(scene, "interpolate");
-    scene.interpolation = vis::InterpolationRoute::colour;
-    const test::WindowImage by_colour = test::render_window(scene, "interpolate");
+    scene.interpolation = vis::InterpolationRoute::color;
+    const test::WindowImage by_color = test::render_window(scene, "interpolate");
     const int x = 128, y = 11;  // the middle of the bottom edge, value 0
     const vis::ColorMap& map = vis::colormap_by_name("coolwarm");
     CHECK(max_channel_difference(by_value.at(x, y), test::quantise(map.map(0.0f, {-1.0f, 1.0f}))) <= 2);
     const glm::vec3 mixed = 0.5f * (map.map(-1.0f, {-1.0f, 1.0f}) + map.map(1.0f, {-1.0f, 1.0f}));
-    CHECK(max_channel_difference(by_colour.at(x, y), test::quantise(mixed)) <= 3);
-    CHECK(max_channel_difference(by_value.at(x, y), by_colour.at(x, y)) > 20);
+    CHECK(max_channel_difference(by_color.at(x, y), test::quantise(mixed)) <= 3);
+    CHECK(max_channel_difference(by_value.at(x, y), by_color.at(x, y)) > 20);
 }
 
 TEST_CASE("interpolate: a missing vertex value gives no data near that vertex, the known values elsewhere") {

@@ -66,7 +66,7 @@ struct RegionCounts {
 // Classifies every pixel of `image`: `winner_of(λ)` is the analytic region, `colours` the
 // expected colour of each region.
 template <class Winner>
-RegionCounts classify(const test::WindowImage& image, const std::array<Rgb8, 3>& colours, Winner winner_of) {
+RegionCounts classify(const test::WindowImage& image, const std::array<Rgb8, 3>& colors, Winner winner_of) {
     RegionCounts r;
     const Rgb8 background{0, 0, 0};
     for (int y = 0; y < kSize; ++y) {
@@ -78,12 +78,12 @@ RegionCounts classify(const test::WindowImage& image, const std::array<Rgb8, 3>&
             const int expected = winner_of(l);
             const bool near_border = nearest_border(l, expected) < 1.0;
             r.border_pixels += near_border ? 1 : 0;
-            const auto found = std::find(colours.begin(), colours.end(), c);
-            if (found == colours.end()) {
+            const auto found = std::find(colors.begin(), colors.end(), c);
+            if (found == colors.end()) {
                 ++r.unexpected;
                 continue;
             }
-            const int region = static_cast<int>(found - colours.begin());
+            const int region = static_cast<int>(found - colors.begin());
             ++r.count[region];
             if (region != expected && !near_border && inside(l)) ++r.wrong;
         }
@@ -116,8 +116,8 @@ TEST_CASE("max-diagram: listing 1's colours, each region a third of the triangle
     vis::Scene scene = test::window_scene(mesh, kSize);
     const test::WindowImage image = test::render_window(scene, "max-diagram");
     // Listing 1: the largest coordinate x -> blue, y -> green, else red.
-    const std::array<Rgb8, 3> colours = {Rgb8{0, 0, 255}, Rgb8{0, 255, 0}, Rgb8{255, 0, 0}};
-    const RegionCounts r = classify(image, colours, argmax);
+    const std::array<Rgb8, 3> colors = {Rgb8{0, 0, 255}, Rgb8{0, 255, 0}, Rgb8{255, 0, 0}};
+    const RegionCounts r = classify(image, colors, argmax);
     CHECK(r.covered > 100000);
     CHECK(r.unexpected == 0);
     CHECK(r.wrong == 0);
@@ -129,7 +129,7 @@ TEST_CASE("max-diagram: listing 1's colours, each region a third of the triangle
     for (int i = 0; i < 3; ++i) {
         const glm::dvec2 p = corners[i] + 0.02 * (centroid - corners[i]);
         CAPTURE(i);
-        CHECK(image.at(static_cast<int>(p.x), static_cast<int>(p.y)) == colours[i]);
+        CHECK(image.at(static_cast<int>(p.x), static_cast<int>(p.y)) == colors[i]);
     }
 }
 
@@ -138,12 +138,12 @@ TEST_CASE("max-diagram with antialiasing: blended colours only within a pixel of
     vis::Scene scene = test::window_scene(mesh, kSize);
     scene.antialias = true;
     const test::WindowImage image = test::render_window(scene, "max-diagram");
-    const std::array<Rgb8, 3> colours = {Rgb8{0, 0, 255}, Rgb8{0, 255, 0}, Rgb8{255, 0, 0}};
+    const std::array<Rgb8, 3> colors = {Rgb8{0, 0, 255}, Rgb8{0, 255, 0}, Rgb8{255, 0, 0}};
     long blended = 0, blended_far = 0;
     for (int y = 0; y < kSize; ++y) {
         for (int x = 0; x < kSize; ++x) {
             const Rgb8 c = image.at(x, y);
-            if (c == Rgb8{0, 0, 0} || std::find(colours.begin(), colours.end(), c) != colours.end()) continue;
+            if (c == Rgb8{0, 0, 0} || std::find(colors.begin(), colors.end(), c) != colors.end()) continue;
             ++blended;
             const glm::dvec3 l = lambda_at(x, y);
             if (nearest_border(l, argmax(l)) >= 1.0) ++blended_far;
@@ -164,15 +164,15 @@ TEST_CASE("edge-regions: the edge opposite the smallest coordinate, a third of t
     const test::WindowImage image = test::render_window(scene, "edge-regions");
 
     const vis::ColorMap& map = vis::colormap_by_name("viridis");
-    std::array<Rgb8, 3> colours;  // by corner: the colour of the edge opposite it
+    std::array<Rgb8, 3> colors;  // by corner: the colour of the edge opposite it
     for (int i = 0; i < 3; ++i) {
-        colours[i] = test::quantise(map.map(scene.data->values[topology.face_edges[0][i]], {0.0f, 1.0f}));
+        colors[i] = test::quantise(map.map(scene.data->values[topology.face_edges[0][i]], {0.0f, 1.0f}));
     }
-    REQUIRE(colours[0] != colours[1]);
-    REQUIRE(colours[1] != colours[2]);
-    REQUIRE(colours[0] != colours[2]);
+    REQUIRE(colors[0] != colors[1]);
+    REQUIRE(colors[1] != colors[2]);
+    REQUIRE(colors[0] != colors[2]);
     // The border between edge regions i and j is where λ_i = λ_j, as for the max diagram.
-    const RegionCounts r = classify(image, colours, argmin);
+    const RegionCounts r = classify(image, colors, argmin);
     CHECK(r.covered > 100000);
     CHECK(r.unexpected == 0);
     CHECK(r.wrong == 0);
@@ -185,7 +185,7 @@ TEST_CASE("edge-regions: the edge opposite the smallest coordinate, a third of t
         const glm::dvec2 mid = 0.5 * (corners[(i + 1) % 3] + corners[(i + 2) % 3]);
         const glm::dvec2 p = mid + 0.03 * (centroid - mid);
         CAPTURE(i);
-        CHECK(image.at(static_cast<int>(p.x), static_cast<int>(p.y)) == colours[i]);
+        CHECK(image.at(static_cast<int>(p.x), static_cast<int>(p.y)) == colors[i]);
     }
 }
 
@@ -197,9 +197,9 @@ TEST_CASE("curvature-constant with corner data: each corner's max-diagram region
     scene.range = vis::parse_range_spec("0:1");
     const test::WindowImage image = test::render_window(scene, "curvature-constant");
     const vis::ColorMap& map = vis::colormap_by_name("turbo");
-    std::array<Rgb8, 3> colours;
-    for (int i = 0; i < 3; ++i) colours[i] = test::quantise(map.map(scene.data->values[i], {0.0f, 1.0f}));
-    const RegionCounts r = classify(image, colours, argmax);
+    std::array<Rgb8, 3> colors;
+    for (int i = 0; i < 3; ++i) colors[i] = test::quantise(map.map(scene.data->values[i], {0.0f, 1.0f}));
+    const RegionCounts r = classify(image, colors, argmax);
     CHECK(r.unexpected == 0);
     CHECK(r.wrong == 0);
     check_thirds(r);

@@ -21,7 +21,7 @@ const glm::dvec2 kA(12.5, 20.25), kB(240.75, 36.5), kC(96.25, 244.0);
 
 struct Rendered {
     test::WindowImage image;
-    std::array<Rgb8, 3> vertex_colours;
+    std::array<Rgb8, 3> vertex_colors;
 };
 
 Rendered render_vertex_flat(bool antialias) {
@@ -50,7 +50,7 @@ Rendered render_vertex_flat(bool antialias) {
          std::span<const std::uint32_t>(indices));
     Rendered r{{fb.read_rgba8()}, {}};
     for (int i = 0; i < 3; ++i) {
-        r.vertex_colours[i] = test::quantise(vis::phong_intensity(phong, vertices[i].position, vertices[i].normal));
+        r.vertex_colors[i] = test::quantise(vis::phong_intensity(phong, vertices[i].position, vertices[i].normal));
     }
     return r;
 }
@@ -59,7 +59,7 @@ Rendered render_vertex_flat(bool antialias) {
 
 TEST_CASE("vertex-flat: only the three vertex colours, each region holding its own vertex") {
     const Rendered r = render_vertex_flat(false);
-    const auto& c = r.vertex_colours;
+    const auto& c = r.vertex_colors;
     REQUIRE(c[0] != c[1]);  // otherwise the test could not tell the regions apart
     REQUIRE(c[1] != c[2]);
     REQUIRE(c[0] != c[2]);

@@ -35,14 +35,14 @@ void check_range(const ComputedRange& r, float lo, float hi) {
 }  // namespace
 
 TEST_CASE("parse_range_spec reads the four forms") {
-    CHECK(parse_range_spec("min-max").mode == RangeMode::MinMax);
-    CHECK(parse_range_spec("symmetric").mode == RangeMode::Symmetric);
+    CHECK(parse_range_spec("min-max").mode == RangeMode::min_max);
+    CHECK(parse_range_spec("symmetric").mode == RangeMode::symmetric);
     const RangeSpec p = parse_range_spec("percentile:98.5");
-    CHECK(p.mode == RangeMode::Percentile);
+    CHECK(p.mode == RangeMode::percentile);
     CHECK(p.percentile == 98.5);
     CHECK(parse_range_spec("percentile:100").percentile == 100.0);
     const RangeSpec e = parse_range_spec("-0.5:2");
-    CHECK(e.mode == RangeMode::Explicit);
+    CHECK(e.mode == RangeMode::fixed);
     CHECK(e.explicit_range == ValueRange{-0.5f, 2.0f});
     CHECK(parse_range_spec("1e-3:+0.1").explicit_range == ValueRange{0.001f, 0.1f});
     CHECK(parse_range_spec("-3:-1").explicit_range == ValueRange{-3.0f, -1.0f});

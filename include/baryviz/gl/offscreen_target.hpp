@@ -28,7 +28,7 @@ public:
 
 private:
     int width_, height_;
-    unsigned framebuffer_ = 0, colour_ = 0, depth_ = 0;
+    unsigned framebuffer_ = 0, color_ = 0, depth_ = 0;
 };
 
 // glReadPixels of the whole of the framebuffer bound for reading, flipped to PNG layout.

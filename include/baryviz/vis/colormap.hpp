@@ -32,20 +32,20 @@
 // From value to t. `map(value, range)` first clamps the value to [lo, hi] (NaN stays NaN and
 // gives the no-data colour; +-inf clamp to the ends), then normalises it:
 //   Linear       (viridis, turbo, coolwarm)  t = (v - lo) / (hi - lo).
-//   ZeroCentred  (thesis)  t = 0.5 - 0.5 * (v / lo) for v < 0,  t = 0.5 + 0.5 * (v / hi) for
+//   ZeroCentered  (thesis)  t = 0.5 - 0.5 * (v / lo) for v < 0,  t = 0.5 + 0.5 * (v / hi) for
 //                v > 0,  t = 0.5 for v = 0; so lo -> 0, 0 -> 0.5, hi -> 1, each side linear.
 //                After clamping, v < 0 implies lo <= v < 0 (and v > 0 implies hi > 0), so no
 //                division by zero can occur. A range that does not straddle 0 simply uses one
 //                half of the map: [2, 5] gives t in [0.7, 1] (greenish blue to blue).
 // If the range is degenerate (not lo < hi, which value_range.hpp never produces), Linear maps
-// every non-NaN value to t = 0.5, and ZeroCentred proceeds as above (still well defined).
+// every non-NaN value to t = 0.5, and ZeroCentered proceeds as above (still well defined).
 //
 // The thesis ramp: what is kept of listing 5 and why.
 //   * Kept: three anchors, red (1,0,0) at the minimum, green (0,1,0) at 0, blue (0,0,1) at the
 //     maximum, linear in RGB on each side with val/min_gc and val/max_gc as the parameters —
 //     the listing's interpolation(), and its comments ("negative numbers until 0 -> map from red
 //     to green", "from green to blue, from 0 to positive"). So it is a 3-entry table
-//     {red, green, blue} looked up with the ZeroCentred normalisation above.
+//     {red, green, blue} looked up with the ZeroCentered normalisation above.
 //   * Dropped: the division of the colour by mean_negative_gc/5 (mean_positive_gc/5). Dividing a
 //     colour by a data-dependent scalar is not a colour map: it leaves [0, 1] (saturating or
 //     darkening the whole mesh depending on the data), flips sign for negative means, and is
@@ -73,20 +73,20 @@ using Rgb = std::array<float, 3>;
 // The colour of a missing value (NaN), and of any region a mode marks as "no data".
 inline constexpr glm::vec3 no_data_color{0.5f, 0.5f, 0.5f};
 
-enum class Normalisation { Linear, ZeroCentred };
+enum class Normalization { linear, zero_centered };
 
 // A named map. The registry's maps live for the whole program; one built by hand must not
 // outlive the name, citation and table it was given (it keeps views of them).
 class ColorMap {
 public:
-    ColorMap(std::string_view name, std::string_view citation, Normalisation normalisation,
+    ColorMap(std::string_view name, std::string_view citation, Normalization normalization,
              std::span<const Rgb> table)
-        : name_(name), citation_(citation), normalisation_(normalisation), table_(table) {}
+        : name_(name), citation_(citation), normalization_(normalization), table_(table) {}
 
     std::string_view name() const { return name_; }
     // One line: who designed it and where the table comes from.
     std::string_view citation() const { return citation_; }
-    Normalisation normalisation() const { return normalisation_; }
+    Normalization normalization() const { return normalization_; }
     // The raw entries, entry i at t = i/(size-1). For a GPU backend: sampling a 1D texture of
     // these with GL_LINEAR at coordinate (t*(size-1) + 0.5)/size reproduces `at(t)` up to the
     // GPU's filtering precision.
@@ -95,14 +95,14 @@ public:
     // The colour at t (clamped to [0,1]); NaN -> no_data_color.
     glm::vec3 at(float t) const;
     // The t that `map` looks up for this value and range (NaN for NaN).
-    float normalise(float value, ValueRange range) const;
-    // at(normalise(value, range)).
+    float normalize(float value, ValueRange range) const;
+    // at(normalize(value, range)).
     glm::vec3 map(float value, ValueRange range) const;
 
 private:
     std::string_view name_;
     std::string_view citation_;
-    Normalisation normalisation_;
+    Normalization normalization_;
     std::span<const Rgb> table_;
 };
 

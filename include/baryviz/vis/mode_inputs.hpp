@@ -25,7 +25,7 @@ struct ModeInputs {
     // For edge, halfedge, corner and face data: per face the three wedge values in corner order
     // (wedge i: the edge opposite corner i, halfedge 3f+i, corner 3f+i, or the face's value).
     std::vector<glm::vec3> per_face;
-    DataColouring colouring;
+    DataColoring coloring;
     PhongUniforms phong;
     OverlayUniforms overlay;
     DataUniforms data;  // map, range, lit, phong, overlay together

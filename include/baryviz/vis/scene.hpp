@@ -47,7 +47,7 @@ enum class CameraMode { automatic, window };
 //           pixel shows a colour of the map (the default);
 //   colour  the thesis's route (listing 5, §3.5): each vertex's colour is looked up in the vertex
 //           shader and the colours are interpolated (mixtures of map colours may be off the map).
-enum class InterpolationRoute { value, colour };
+enum class InterpolationRoute { value, color };
 
 struct Scene {
     const Mesh* mesh = nullptr;
@@ -134,7 +134,7 @@ struct RenderMode {
     std::string_view default_data{};     // the built-in quantity used when the user names none
     bool interpolated = false;         // --isolines applies
     bool regions = false;              // --borders and --antialias apply
-    bool colour_route = false;         // --interpolate colour applies
+    bool color_route = false;         // --interpolate colour applies
     std::string_view functors{};         // the reference's stages: "vertex / geometry / fragment"
     GlslProgram glsl{};
     UniformSet uniforms = UniformSet::position;
@@ -160,12 +160,12 @@ ElementData displayed_data(const Scene& scene, const MeshGeometry& geometry);
 
 // How the scene's data are coloured: the display range computed from the displayed data and the
 // colour map (both resolved from "automatic" where the scene leaves them open).
-struct DataColouring {
+struct DataColoring {
     ValueRange range;
     const ColorMap* map = nullptr;
     ComputedRange computed;  // what compute_range reported
 };
-DataColouring data_colouring(const Scene& scene, const ElementData& displayed);
+DataColoring data_coloring(const Scene& scene, const ElementData& displayed);
 
 // Clears a framebuffer of the scene's size to its background and draws the mode into it.
 // Validates first (validate_scene).

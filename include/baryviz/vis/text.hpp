@@ -15,7 +15,7 @@ namespace baryviz::vis {
 // Draws `text` with its top-left at pixel (x, top) (PNG layout, row 0 at the top), `scale`
 // image pixels per font unit; pixels outside the image are skipped.
 void draw_text(ImageRGBA8& image, int x, int top, std::string_view text, int scale,
-               const std::array<std::uint8_t, 4>& colour);
+               const std::array<std::uint8_t, 4>& color);
 
 // Width and height in pixels of `text` drawn at `scale`.
 int text_width(std::string_view text, int scale);

@@ -48,11 +48,11 @@ struct ValueRange {
     friend bool operator==(const ValueRange&, const ValueRange&) = default;
 };
 
-enum class RangeMode { MinMax, Symmetric, Percentile, Explicit };
+enum class RangeMode { min_max, symmetric, percentile, fixed };
 
 // A parsed `--range` argument.
 struct RangeSpec {
-    RangeMode mode = RangeMode::MinMax;
+    RangeMode mode = RangeMode::min_max;
     double percentile = 100.0;  // Percentile only: P in (0, 100]
     ValueRange explicit_range;  // Explicit only: [A, B]
     friend bool operator==(const RangeSpec&, const RangeSpec&) = default;

@@ -9,5 +9,5 @@ uniform ValueRange range;
 
 void payload(SurfaceVertex vertex) {
     vs_out.flat_varyings.value = vertex.value;
-    vs_out.flat_varyings.colour = colour_map(vertex.value, range);  // listing 5: vertex_color = get_result_color_gc()
+    vs_out.flat_varyings.color = color_map(vertex.value, range);  // listing 5: vertex_color = get_result_color_gc()
 }

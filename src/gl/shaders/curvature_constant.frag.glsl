@@ -14,8 +14,8 @@ void main() {
     Wedges wedges = f.flat_varyings;
     int corner = max_diagram_corner(coords);  // listing 4
     int other = runner_up_corner(coords, corner);
-    vec3 colour = colour_of(u, wedges.value[corner]);
-    vec3 neighbour = colour_of(u, wedges.value[other]);
+    vec3 rgb = color_of(u, wedges.value[corner]);
+    vec3 neighbour = color_of(u, wedges.value[other]);
     float border = region_border_distance(coords, corner, other);
-    color = vec4(finish_region(u, f.varyings, f.barycentric_noperspective, colour, neighbour, border, per_corner_data), 1.0);
+    color = vec4(finish_region(u, f.varyings, f.barycentric_noperspective, rgb, neighbour, border, per_corner_data), 1.0);
 }

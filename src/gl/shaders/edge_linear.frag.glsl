@@ -10,8 +10,8 @@ out vec4 color;
 
 void main() {
     float value = crouzeix_raviart(f.flat_varyings.value, f.varyings.coords);
-    vec3 colour = shade(u, colour_of(u, value), f.varyings.world_position, f.varyings.world_normal);
+    vec3 rgb = shade(u, color_of(u, value), f.varyings.world_position, f.varyings.world_normal);
     float iso = isoline_coverage(u.overlay, value);
-    colour = mix3(colour, u.overlay.isoline_colour, iso * u.overlay.isoline_opacity);
-    color = vec4(apply_wireframe(u.overlay, f.barycentric_noperspective, colour), 1.0);
+    rgb = mix3(rgb, u.overlay.isoline_color, iso * u.overlay.isoline_opacity);
+    color = vec4(apply_wireframe(u.overlay, f.barycentric_noperspective, rgb), 1.0);
 }

@@ -14,9 +14,9 @@ void main() {
     Wedges wedges = f.flat_varyings;
     int side = min_coordinate_corner(coords);
     int other = second_smallest_corner(coords, side);
-    vec3 colour = colour_of(u, wedges.value[side]);
-    vec3 neighbour = colour_of(u, wedges.value[other]);
+    vec3 rgb = color_of(u, wedges.value[side]);
+    vec3 neighbour = color_of(u, wedges.value[other]);
     // The border is where the two smallest coordinates are equal.
     float border = region_border_distance(coords, other, side);
-    color = vec4(finish_region(u, f.varyings, f.barycentric_noperspective, colour, neighbour, border, per_halfedge_data), 1.0);
+    color = vec4(finish_region(u, f.varyings, f.barycentric_noperspective, rgb, neighbour, border, per_halfedge_data), 1.0);
 }

@@ -5,11 +5,11 @@ uniform OverlayUniforms overlay;
 
 in Fragment {
     SurfaceVaryings varyings;
-    flat FlatColour flat_varyings;
+    flat FlatColor flat_varyings;
     vec3 barycentric;
     noperspective vec3 barycentric_noperspective;
 } f;
 
 out vec4 color;
 
-void main() { color = vec4(apply_wireframe(overlay, f.barycentric_noperspective, f.flat_varyings.colour), 1.0); }
+void main() { color = vec4(apply_wireframe(overlay, f.barycentric_noperspective, f.flat_varyings.color), 1.0); }

@@ -12,7 +12,7 @@ in Vertex { SurfaceVaryings varyings; } gs_in[];
 
 out Fragment {
     SurfaceVaryings varyings;
-    flat FlatColour flat_varyings;
+    flat FlatColor flat_varyings;
     vec3 barycentric;
     noperspective vec3 barycentric_noperspective;
 } gs_out;
@@ -23,11 +23,11 @@ void main() {
     vec3 p3 = gs_in[2].varyings.world_position;
     vec3 normal = cross(p2 - p1, p3 - p1);  // normalised by phong_intensity
     vec3 centre = (p1 + p2 + p3) / 3.0;  // the C++ `centroid` (a GLSL keyword)
-    FlatColour colour = FlatColour(phong_intensity(phong, centre, normal));
+    FlatColor color = FlatColor(phong_intensity(phong, centre, normal));
     for (int i = 0; i < 3; ++i) {
         gl_Position = gl_in[i].gl_Position;
         gs_out.varyings = gs_in[i].varyings;
-        gs_out.flat_varyings = colour;
+        gs_out.flat_varyings = color;
         vec3 corner = vec3(i == 0 ? 1.0 : 0.0, i == 1 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0);
         gs_out.barycentric = corner;
         gs_out.barycentric_noperspective = corner;

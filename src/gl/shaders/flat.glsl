@@ -1,6 +1,6 @@
 // Mode `flat` (thesis 1.5): the flat output of include/baryviz/vis/shaders/flat.hpp.
 #include "surface.glsl"
 
-struct FlatColour {
-    vec3 colour;
+struct FlatColor {
+    vec3 color;
 };

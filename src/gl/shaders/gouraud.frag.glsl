@@ -11,4 +11,4 @@ in Fragment {
 
 out vec4 color;
 
-void main() { color = vec4(apply_wireframe(overlay, f.barycentric_noperspective, f.varyings.colour), 1.0); }
+void main() { color = vec4(apply_wireframe(overlay, f.barycentric_noperspective, f.varyings.color), 1.0); }

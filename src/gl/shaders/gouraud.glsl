@@ -2,5 +2,5 @@
 #include "surface.glsl"
 
 struct GouraudVaryings {
-    vec3 colour;
+    vec3 color;
 };

@@ -8,4 +8,4 @@ out Vertex { GouraudVaryings varyings; } vs_out;  // GouraudPayload::Output
 
 uniform PhongUniforms phong;
 
-void payload(SurfaceVertex vertex) { vs_out.varyings.colour = phong_intensity(phong, vertex.position, vertex.normal); }
+void payload(SurfaceVertex vertex) { vs_out.varyings.color = phong_intensity(phong, vertex.position, vertex.normal); }

@@ -14,11 +14,11 @@ out vec4 color;
 
 void main() {
     float value = interpolated_value(f.varyings);
-    vec3 colour = source == kSourceValue ? colour_of(u, value) : f.varyings.colour;
-    colour = shade(u, colour, f.varyings.world_position, f.varyings.world_normal);
-    if (source != kSourceBufferColour) {
+    vec3 rgb = source == kSourceValue ? color_of(u, value) : f.varyings.color;
+    rgb = shade(u, rgb, f.varyings.world_position, f.varyings.world_normal);
+    if (source != kSourceBufferColor) {
         float iso = isoline_coverage(u.overlay, value);
-        colour = mix3(colour, u.overlay.isoline_colour, iso * u.overlay.isoline_opacity);
+        rgb = mix3(rgb, u.overlay.isoline_color, iso * u.overlay.isoline_opacity);
     }
-    color = vec4(apply_wireframe(u.overlay, f.barycentric_noperspective, colour), 1.0);
+    color = vec4(apply_wireframe(u.overlay, f.barycentric_noperspective, rgb), 1.0);
 }

@@ -8,13 +8,13 @@ struct InterpolateVaryings {
     vec3 world_normal;
     float known_value;  // value where known, else 0
     float known;        // 1 where known, else 0
-    vec3 colour;        // the colour route's vertex colour, or the buffer's colour without data
+    vec3 color;        // the colour route's vertex colour, or the buffer's colour without data
 };
 
 // vis::InterpolateSource
 const int kSourceValue = 0;         // interpolate the value, map per fragment
-const int kSourceVertexColour = 1;  // map per vertex, interpolate the colours (listing 5's route)
-const int kSourceBufferColour = 2;  // no data: the vertex buffer's colours
+const int kSourceVertexColor = 1;  // map per vertex, interpolate the colours (listing 5's route)
+const int kSourceBufferColor = 2;  // no data: the vertex buffer's colours
 
 // The interpolated value at a fragment (NaN = no data).
 float interpolated_value(InterpolateVaryings v) {

@@ -12,9 +12,9 @@ void payload(SurfaceVertex vertex) {
     bool known = !is_nan(vertex.value);
     vs_out.varyings.known_value = known ? vertex.value : 0.0;
     vs_out.varyings.known = known ? 1.0 : 0.0;
-    if (source == kSourceVertexColour) {
-        vs_out.varyings.colour = colour_map(vertex.value, range);  // listing 5: vertex_color = get_result_color_gc()
+    if (source == kSourceVertexColor) {
+        vs_out.varyings.color = color_map(vertex.value, range);  // listing 5: vertex_color = get_result_color_gc()
     } else {
-        vs_out.varyings.colour = vertex.colour;
+        vs_out.varyings.color = vertex.color;
     }
 }

@@ -13,7 +13,7 @@ void main() {
     int corner = listing1_corner(coords);
     int other = runner_up_corner(coords, corner);
     float border = region_border_distance(coords, corner, other);
-    vec3 colour = finish_region(u, f.varyings, f.barycentric_noperspective, max_diagram_colour(corner),
-                                max_diagram_colour(other), border, true);
-    color = vec4(colour, 1.0);
+    vec3 rgb = finish_region(u, f.varyings, f.barycentric_noperspective, max_diagram_color(corner),
+                              max_diagram_color(other), border, true);
+    color = vec4(rgb, 1.0);
 }

@@ -2,7 +2,7 @@
 #include "regions.glsl"
 
 // Listing 1's three colours, indexed by corner: blue, green, red.
-vec3 max_diagram_colour(int corner) {
+vec3 max_diagram_color(int corner) {
     const vec3 blue = vec3(0.0, 0.0, 1.0), green = vec3(0.0, 1.0, 0.0), red = vec3(1.0, 0.0, 0.0);
     return corner == 0 ? blue : corner == 1 ? green : red;
 }

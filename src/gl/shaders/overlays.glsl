@@ -49,14 +49,14 @@ float triangle_edge_distance(vec3 barycentric_noperspective) {
 struct OverlayUniforms {
     bool wireframe;
     float wireframe_width;
-    vec3 wireframe_colour;
+    vec3 wireframe_color;
     bool borders;
     float border_width;
-    vec3 border_colour;
+    vec3 border_color;
     bool antialias;
     int isolines;
     float isoline_width;
-    vec3 isoline_colour;
+    vec3 isoline_color;
     float isoline_opacity;
     ValueRange range;
 };
@@ -75,9 +75,9 @@ float isoline_coverage(OverlayUniforms u, float value) {
 }
 
 // The wireframe, drawn over `colour`.
-vec3 apply_wireframe(OverlayUniforms u, vec3 barycentric_noperspective, vec3 colour) {
-    if (!u.wireframe) return colour;
-    return mix3(colour, u.wireframe_colour, line_coverage(triangle_edge_distance(barycentric_noperspective), u.wireframe_width));
+vec3 apply_wireframe(OverlayUniforms u, vec3 barycentric_noperspective, vec3 color) {
+    if (!u.wireframe) return color;
+    return mix3(color, u.wireframe_color, line_coverage(triangle_edge_distance(barycentric_noperspective), u.wireframe_width));
 }
 
 #endif  // BARYVIZ_FRAGMENT_STAGE

@@ -13,6 +13,6 @@ in Fragment {
 out vec4 color;
 
 void main() {
-    vec3 colour = phong_intensity(phong, f.varyings.world_position, f.varyings.world_normal);
-    color = vec4(apply_wireframe(overlay, f.barycentric_noperspective, colour), 1.0);
+    vec3 rgb = phong_intensity(phong, f.varyings.world_position, f.varyings.world_normal);
+    color = vec4(apply_wireframe(overlay, f.barycentric_noperspective, rgb), 1.0);
 }

@@ -7,6 +7,6 @@ out Vertex { REGION_INPUT_VERTEX } vs_out;  // RegionPayload::Output
 #include "surface_vertex_shader.glsl"
 
 void payload(SurfaceVertex vertex) {
-    vs_out.flat_varyings.colour = vertex.colour;
+    vs_out.flat_varyings.color = vertex.color;
     vs_out.flat_varyings.value = vertex.value;
 }

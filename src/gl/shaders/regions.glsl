@@ -7,7 +7,7 @@
 
 // What a region mode's vertex shader hands the geometry stage per vertex, besides the varyings.
 struct VertexPayload {
-    vec3 colour;  // listing 2's vertex_color (vertex-flat) or listing 5's (curvature colours)
+    vec3 color;  // listing 2's vertex_color (vertex-flat) or listing 5's (curvature colours)
     float value;  // the vertex's data value (NaN = no data)
 };
 
@@ -22,7 +22,7 @@ struct RegionVaryings {
     vec3 coords;  // (1,0,0), (0,1,0), (0,0,1) at the corners, interpolated
 };
 struct Wedges {
-    vec3 colour[3];  // listing 3's wedge_color[3]
+    vec3 color[3];  // listing 3's wedge_color[3]
     vec3 value;      // the three wedge values
 };
 
@@ -67,16 +67,16 @@ float region_border_distance(vec3 coords, int winner, int other) {
 }
 
 // The finishing steps of a region mode's fragment: border blend, light, border lines, wireframe.
-vec3 finish_region(DataUniforms u, RegionVaryings v, vec3 barycentric_noperspective, vec3 colour, vec3 neighbour,
+vec3 finish_region(DataUniforms u, RegionVaryings v, vec3 barycentric_noperspective, vec3 color, vec3 neighbour,
                    float border_px, bool edges_are_borders) {
-    if (u.overlay.antialias) colour = mix3(neighbour, colour, region_weight(border_px));
-    colour = shade(u, colour, v.world_position, v.world_normal);
+    if (u.overlay.antialias) color = mix3(neighbour, color, region_weight(border_px));
+    color = shade(u, color, v.world_position, v.world_normal);
     if (u.overlay.borders) {
         float d = border_px;
         if (edges_are_borders) d = min(d, triangle_edge_distance(barycentric_noperspective));
-        colour = mix3(colour, u.overlay.border_colour, line_coverage(d, u.overlay.border_width));
+        color = mix3(color, u.overlay.border_color, line_coverage(d, u.overlay.border_width));
     }
-    return apply_wireframe(u.overlay, barycentric_noperspective, colour);
+    return apply_wireframe(u.overlay, barycentric_noperspective, color);
 }
 
 #endif  // BARYVIZ_FRAGMENT_STAGE

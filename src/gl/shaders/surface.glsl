@@ -28,7 +28,7 @@ struct DataUniforms {
 };
 
 // The colour map applied to a value (NaN: the no-data colour).
-vec3 colour_of(DataUniforms u, float value) { return colour_map(value, u.range); }
+vec3 color_of(DataUniforms u, float value) { return color_map(value, u.range); }
 
 // Lighting modulation when lit.
-vec3 shade(DataUniforms u, vec3 colour, vec3 p, vec3 n) { return u.lit ? colour * data_modulation(u.phong, p, n) : colour; }
+vec3 shade(DataUniforms u, vec3 color, vec3 p, vec3 n) { return u.lit ? color * data_modulation(u.phong, p, n) : color; }

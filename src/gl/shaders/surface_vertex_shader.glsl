@@ -15,7 +15,7 @@ struct SurfaceVertex {
     vec3 position;
     vec3 normal;
     float value;
-    vec3 colour;
+    vec3 color;
 };
 
 uniform mat4 view_projection;

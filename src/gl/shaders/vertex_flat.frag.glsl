@@ -12,10 +12,10 @@ void main() {
     vec3 coords = f.varyings.coords;
     Wedges wedges = f.flat_varyings;
     int corner = max_diagram_corner(coords);  // listing 4
-    vec3 colour = wedges.colour[corner];
+    vec3 rgb = wedges.color[corner];
     int other = runner_up_corner(coords, corner);
     float border = region_border_distance(coords, corner, other);
-    if (overlay.antialias) colour = mix3(wedges.colour[other], colour, region_weight(border));
-    if (overlay.borders) colour = mix3(colour, overlay.border_colour, line_coverage(border, overlay.border_width));
-    color = vec4(apply_wireframe(overlay, f.barycentric_noperspective, colour), 1.0);
+    if (overlay.antialias) rgb = mix3(wedges.color[other], rgb, region_weight(border));
+    if (overlay.borders) rgb = mix3(rgb, overlay.border_color, line_coverage(border, overlay.border_width));
+    color = vec4(apply_wireframe(overlay, f.barycentric_noperspective, rgb), 1.0);
 }

@@ -8,6 +8,6 @@ out Vertex { REGION_INPUT_VERTEX } vs_out;  // VertexFlatPayload::Output
 uniform PhongUniforms phong;
 
 void payload(SurfaceVertex vertex) {
-    vs_out.flat_varyings.colour = phong_intensity(phong, vertex.position, vertex.normal);  // vertex_color = get_result_color_lighting(...)
+    vs_out.flat_varyings.color = phong_intensity(phong, vertex.position, vertex.normal);  // vertex_color = get_result_color_lighting(...)
     vs_out.flat_varyings.value = vertex.value;
 }

@@ -17,7 +17,7 @@ out Fragment { REGION_FRAGMENT } gs_out;
 
 void main() {
     Wedges wedges;
-    for (int i = 0; i < 3; ++i) wedges.colour[i] = gs_in[i].flat_varyings.colour;
+    for (int i = 0; i < 3; ++i) wedges.color[i] = gs_in[i].flat_varyings.color;
     if (has_per_face) {
         wedges.value = texelFetch(per_face, gl_PrimitiveIDIn).xyz;
     } else {

@@ -24,7 +24,7 @@ struct CurvaturePayload {
     ValueRange range;
     void operator()(const SurfaceVertex& vertex, Output& o) const {
         o.flat.value = vertex.value;
-        o.flat.colour = map->map(vertex.value, range);  // listing 5: vertex_color = get_result_color_gc()
+        o.flat.color = map->map(vertex.value, range);  // listing 5: vertex_color = get_result_color_gc()
     }
 };
 using CurvatureVertexShader = SurfaceVertexShader<CurvaturePayload>;
@@ -36,9 +36,9 @@ struct CurvatureConstantFragmentShader {
         const glm::vec3& coords = f.smooth.coords;
         const int corner = max_diagram_corner(coords);  // listing 4
         const int other = runner_up_corner(coords, corner);
-        const glm::vec3 colour = u.colour_of(f.flat.value[corner]);
-        const glm::vec3 neighbour = u.colour_of(f.flat.value[other]);
-        out = glm::vec4(finish_region(f, u, colour, neighbour, region_border_distance(f, corner, other), per_corner_data),
+        const glm::vec3 rgb = u.color_of(f.flat.value[corner]);
+        const glm::vec3 neighbour = u.color_of(f.flat.value[other]);
+        out = glm::vec4(finish_region(f, u, rgb, neighbour, region_border_distance(f, corner, other), per_corner_data),
                         1.0f);
         return FragmentResult::keep;
     }

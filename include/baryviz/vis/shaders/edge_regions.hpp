@@ -21,11 +21,11 @@ struct EdgeRegionsFragmentShader {
         const glm::vec3& coords = f.smooth.coords;
         const int side = min_coordinate_corner(coords);
         const int other = second_smallest_corner(coords, side);
-        const glm::vec3 colour = u.colour_of(f.flat.value[side]);
-        const glm::vec3 neighbour = u.colour_of(f.flat.value[other]);
+        const glm::vec3 rgb = u.color_of(f.flat.value[side]);
+        const glm::vec3 neighbour = u.color_of(f.flat.value[other]);
         // The border is where the two smallest coordinates are equal.
         const float border = region_border_distance(f, other, side);
-        out = glm::vec4(finish_region(f, u, colour, neighbour, border, per_halfedge_data), 1.0f);
+        out = glm::vec4(finish_region(f, u, rgb, neighbour, border, per_halfedge_data), 1.0f);
         return FragmentResult::keep;
     }
 };

@@ -11,11 +11,11 @@ namespace baryviz::vis {
 struct FaceFlatFragmentShader {
     DataUniforms u;
     FragmentResult operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
-        glm::vec3 colour = u.shade(u.colour_of(f.flat.value[0]), f.smooth.world_position, f.smooth.world_normal);
+        glm::vec3 rgb = u.shade(u.color_of(f.flat.value[0]), f.smooth.world_position, f.smooth.world_normal);
         if (u.overlay.borders) {
-            colour = mix3(colour, u.overlay.border_colour, line_coverage(triangle_edge_distance(f), u.overlay.border_width));
+            rgb = mix3(rgb, u.overlay.border_color, line_coverage(triangle_edge_distance(f), u.overlay.border_width));
         }
-        out = glm::vec4(apply_wireframe(f, u.overlay, colour), 1.0f);
+        out = glm::vec4(apply_wireframe(f, u.overlay, rgb), 1.0f);
         return FragmentResult::keep;
     }
 };

@@ -11,11 +11,11 @@
 
 namespace baryviz::vis {
 
-struct FlatColour {
-    glm::vec3 colour;
+struct FlatColor {
+    glm::vec3 color;
 };
 using FlatInputVertex = NoPayload::Output;
-using FlatVertex = ShaderVertex<SurfaceVaryings, None, FlatColour>;
+using FlatVertex = ShaderVertex<SurfaceVaryings, None, FlatColor>;
 
 using FlatVertexShader = SurfaceVertexShader<NoPayload>;
 
@@ -28,12 +28,12 @@ struct FlatGeometryShader {
         const glm::vec3& p3 = gl_in[2].smooth.world_position;
         const glm::vec3 normal = glm::cross(p2 - p1, p3 - p1);  // normalised by phong_intensity
         const glm::vec3 centroid = (p1 + p2 + p3) / 3.0f;
-        FlatColour colour{phong_intensity(phong, centroid, normal)};
+        FlatColor color{phong_intensity(phong, centroid, normal)};
         for (int i = 0; i < 3; ++i) {
             FlatVertex v;
             v.position = gl_in[i].position;
             v.smooth = gl_in[i].smooth;
-            v.flat = colour;
+            v.flat = color;
             out.emit_vertex(v);
         }
         out.end_primitive();
@@ -43,7 +43,7 @@ struct FlatGeometryShader {
 struct FlatFragmentShader {
     OverlayUniforms overlay;
     FragmentResult operator()(const Fragment<FlatVertex>& f, glm::vec4& out) const {
-        out = glm::vec4(apply_wireframe(f, overlay, f.flat.colour), 1.0f);
+        out = glm::vec4(apply_wireframe(f, overlay, f.flat.color), 1.0f);
         return FragmentResult::keep;
     }
 };

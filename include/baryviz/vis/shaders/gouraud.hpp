@@ -7,7 +7,7 @@
 namespace baryviz::vis {
 
 struct GouraudVaryings {
-    glm::vec3 colour;
+    glm::vec3 color;
 };
 using GouraudVertex = ShaderVertex<GouraudVaryings>;
 
@@ -16,7 +16,7 @@ struct GouraudPayload {
     using Output = GouraudVertex;
     PhongUniforms phong;
     void operator()(const SurfaceVertex& vertex, Output& o) const {
-        o.smooth.colour = phong_intensity(phong, vertex.position, vertex.normal);
+        o.smooth.color = phong_intensity(phong, vertex.position, vertex.normal);
     }
 };
 using GouraudVertexShader = SurfaceVertexShader<GouraudPayload>;
@@ -24,7 +24,7 @@ using GouraudVertexShader = SurfaceVertexShader<GouraudPayload>;
 struct GouraudFragmentShader {
     OverlayUniforms overlay;
     FragmentResult operator()(const Fragment<GouraudVertex>& f, glm::vec4& out) const {
-        out = glm::vec4(apply_wireframe(f, overlay, f.smooth.colour), 1.0f);
+        out = glm::vec4(apply_wireframe(f, overlay, f.smooth.color), 1.0f);
         return FragmentResult::keep;
     }
 };

@@ -24,11 +24,11 @@ struct InterpolateVaryings {
     glm::vec3 world_normal;
     float known_value;  // value where known, else 0
     float known;        // 1 where known, else 0
-    glm::vec3 colour;   // the colour route's vertex colour, or the buffer's colour without data
+    glm::vec3 color;   // the colour route's vertex colour, or the buffer's colour without data
 };
 using InterpolateVertex = ShaderVertex<InterpolateVaryings>;
 
-enum class InterpolateSource { value, vertex_colour, buffer_colour };
+enum class InterpolateSource { value, vertex_color, buffer_color };
 
 // Besides the world position and normal: known·value, known, and the colour (the colour route's
 // map colour, listing 5, or the buffer's).
@@ -41,10 +41,10 @@ struct InterpolatePayload {
         const bool known = !is_nan(vertex.value);
         o.smooth.known_value = known ? vertex.value : 0.0f;
         o.smooth.known = known ? 1.0f : 0.0f;
-        if (source == InterpolateSource::vertex_colour) {
-            o.smooth.colour = map->map(vertex.value, range);  // listing 5: vertex_color = get_result_color_gc()
+        if (source == InterpolateSource::vertex_color) {
+            o.smooth.color = map->map(vertex.value, range);  // listing 5: vertex_color = get_result_color_gc()
         } else {
-            o.smooth.colour = vertex.colour;
+            o.smooth.color = vertex.color;
         }
     }
 };
@@ -61,13 +61,13 @@ struct InterpolateFragmentShader {
     InterpolateSource source = InterpolateSource::value;
     FragmentResult operator()(const Fragment<InterpolateVertex>& f, glm::vec4& out) const {
         const float value = interpolated_value(f);
-        glm::vec3 colour = source == InterpolateSource::value ? u.colour_of(value) : f.smooth.colour;
-        colour = u.shade(colour, f.smooth.world_position, f.smooth.world_normal);
-        if (source != InterpolateSource::buffer_colour) {
+        glm::vec3 rgb = source == InterpolateSource::value ? u.color_of(value) : f.smooth.color;
+        rgb = u.shade(rgb, f.smooth.world_position, f.smooth.world_normal);
+        if (source != InterpolateSource::buffer_color) {
             const float iso = isoline_coverage(f, u.overlay, interpolated_value);
-            colour = mix3(colour, u.overlay.isoline_colour, iso * u.overlay.isoline_opacity);
+            rgb = mix3(rgb, u.overlay.isoline_color, iso * u.overlay.isoline_opacity);
         }
-        out = glm::vec4(apply_wireframe(f, u.overlay, colour), 1.0f);
+        out = glm::vec4(apply_wireframe(f, u.overlay, rgb), 1.0f);
         return FragmentResult::keep;
     }
 };

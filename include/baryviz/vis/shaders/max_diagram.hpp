@@ -13,7 +13,7 @@
 namespace baryviz::vis {
 
 // Listing 1's three colours, indexed by corner.
-inline glm::vec3 max_diagram_colour(int corner) {
+inline glm::vec3 max_diagram_color(int corner) {
     constexpr glm::vec3 blue(0.0f, 0.0f, 1.0f), green(0.0f, 1.0f, 0.0f), red(1.0f, 0.0f, 0.0f);
     return corner == 0 ? blue : corner == 1 ? green : red;
 }
@@ -32,9 +32,9 @@ struct MaxDiagramFragmentShader {
         const int corner = listing1_corner(coords);
         const int other = runner_up_corner(coords, corner);
         const float border = region_border_distance(f, corner, other);
-        const glm::vec3 colour =
-            finish_region(f, u, max_diagram_colour(corner), max_diagram_colour(other), border, true);
-        out = glm::vec4(colour, 1.0f);
+        const glm::vec3 rgb =
+            finish_region(f, u, max_diagram_color(corner), max_diagram_color(other), border, true);
+        out = glm::vec4(rgb, 1.0f);
         return FragmentResult::keep;
     }
 };

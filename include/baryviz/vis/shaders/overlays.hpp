@@ -64,14 +64,14 @@ float triangle_edge_distance(const Fragment<V>& f) {
 struct OverlayUniforms {
     bool wireframe = false;
     float wireframe_width = 1.0f;               // pixels
-    glm::vec3 wireframe_colour{0.06f, 0.06f, 0.08f};
+    glm::vec3 wireframe_color{0.06f, 0.06f, 0.08f};
     bool borders = false;                       // region modes: lines along region borders
     float border_width = 1.0f;                  // pixels
-    glm::vec3 border_colour{0.0f};
+    glm::vec3 border_color{0.0f};
     bool antialias = true;                      // region modes: blend colours across borders
     int isolines = 0;                           // interpolated modes: N lines inside the range
     float isoline_width = 1.0f;                 // pixels
-    glm::vec3 isoline_colour{0.0f};
+    glm::vec3 isoline_color{0.0f};
     float isoline_opacity = 0.7f;
     ValueRange range;                           // isolines at lo + k·(hi − lo)/(N + 1), k = 1..N
 };
@@ -91,9 +91,9 @@ float isoline_coverage(const Fragment<V>& f, const OverlayUniforms& u, ValueOf&&
 
 // The wireframe, drawn over `colour`.
 template <class V>
-glm::vec3 apply_wireframe(const Fragment<V>& f, const OverlayUniforms& u, const glm::vec3& colour) {
-    if (!u.wireframe) return colour;
-    return mix3(colour, u.wireframe_colour, line_coverage(triangle_edge_distance(f), u.wireframe_width));
+glm::vec3 apply_wireframe(const Fragment<V>& f, const OverlayUniforms& u, const glm::vec3& color) {
+    if (!u.wireframe) return color;
+    return mix3(color, u.wireframe_color, line_coverage(triangle_edge_distance(f), u.wireframe_width));
 }
 
 }  // namespace baryviz::vis

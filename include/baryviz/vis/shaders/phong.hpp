@@ -15,8 +15,8 @@ struct PhongFragmentShader {
     PhongUniforms phong;
     OverlayUniforms overlay;
     FragmentResult operator()(const Fragment<PhongVertex>& f, glm::vec4& out) const {
-        const glm::vec3 colour = phong_intensity(phong, f.smooth.world_position, f.smooth.world_normal);
-        out = glm::vec4(apply_wireframe(f, overlay, colour), 1.0f);
+        const glm::vec3 rgb = phong_intensity(phong, f.smooth.world_position, f.smooth.world_normal);
+        out = glm::vec4(apply_wireframe(f, overlay, rgb), 1.0f);
         return FragmentResult::keep;
     }
 };

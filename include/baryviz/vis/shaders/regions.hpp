@@ -11,7 +11,7 @@ namespace baryviz::vis {
 // What a region mode's vertex shader hands the geometry stage per vertex, besides the varyings
 // (GLSL: `out vec4 vertex_color; out float value;`, read there as arrays of three).
 struct VertexPayload {
-    glm::vec3 colour;  // listing 2's vertex_color (vertex-flat) or listing 5's (curvature colours)
+    glm::vec3 color;  // listing 2's vertex_color (vertex-flat) or listing 5's (curvature colours)
     float value;       // the vertex's data value (NaN = no data)
 };
 using RegionInputVertex = ShaderVertex<SurfaceVaryings, None, VertexPayload>;  // GLSL: REGION_INPUT_VERTEX
@@ -22,7 +22,7 @@ using RegionInputVertex = ShaderVertex<SurfaceVaryings, None, VertexPayload>;  /
 struct RegionPayload {
     using Output = RegionInputVertex;
     void operator()(const SurfaceVertex& vertex, Output& o) const {
-        o.flat.colour = vertex.colour;
+        o.flat.color = vertex.color;
         o.flat.value = vertex.value;
     }
 };
@@ -36,7 +36,7 @@ struct RegionVaryings {
     glm::vec3 coords;  // (1,0,0), (0,1,0), (0,0,1) at the corners, interpolated
 };
 struct Wedges {
-    std::array<glm::vec3, 3> colour;  // listing 3's wedge_color[3]
+    std::array<glm::vec3, 3> color;  // listing 3's wedge_color[3]
     glm::vec3 value;                  // the three wedge values (vertex, corner, edge or face data)
 };
 using RegionVertex = ShaderVertex<RegionVaryings, None, Wedges>;
@@ -53,7 +53,7 @@ struct WedgeGeometryShader {
     void operator()(const std::array<RegionInputVertex, 3>& gl_in, std::uint32_t primitive_id,
                     Emitter<RegionVertex>& out) const {
         Wedges wedges;
-        for (int i = 0; i < 3; ++i) wedges.colour[i] = gl_in[i].flat.colour;
+        for (int i = 0; i < 3; ++i) wedges.color[i] = gl_in[i].flat.color;
         wedges.value = per_face.empty() ? glm::vec3(gl_in[0].flat.value, gl_in[1].flat.value, gl_in[2].flat.value)
                                         : per_face[primitive_id];
         for (int i = 0; i < 3; ++i) {
@@ -107,16 +107,16 @@ float region_border_distance(const Fragment<V>& f, int winner, int other) {
 //   `border_px`   distance to the region border inside the triangle;
 //   `edges_are_borders`  corner, halfedge and face data change at triangle edges too.
 template <class V>
-glm::vec3 finish_region(const Fragment<V>& f, const DataUniforms& u, glm::vec3 colour, const glm::vec3& neighbour,
+glm::vec3 finish_region(const Fragment<V>& f, const DataUniforms& u, glm::vec3 color, const glm::vec3& neighbour,
                         float border_px, bool edges_are_borders) {
-    if (u.overlay.antialias) colour = mix3(neighbour, colour, region_weight(border_px));
-    colour = u.shade(colour, f.smooth.world_position, f.smooth.world_normal);
+    if (u.overlay.antialias) color = mix3(neighbour, color, region_weight(border_px));
+    color = u.shade(color, f.smooth.world_position, f.smooth.world_normal);
     if (u.overlay.borders) {
         float d = border_px;
         if (edges_are_borders) d = std::min(d, triangle_edge_distance(f));
-        colour = mix3(colour, u.overlay.border_colour, line_coverage(d, u.overlay.border_width));
+        color = mix3(color, u.overlay.border_color, line_coverage(d, u.overlay.border_width));
     }
-    return apply_wireframe(f, u.overlay, colour);
+    return apply_wireframe(f, u.overlay, color);
 }
 
 }  // namespace baryviz::vis

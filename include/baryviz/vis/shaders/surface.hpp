@@ -6,7 +6,7 @@
 //   layout (location = 0) in vec3 aPos;      // SurfaceVertex::position (model = identity)
 //   layout (location = 1) in vec3 aNormal;   // SurfaceVertex::normal (angle-weighted vertex normal)
 //   layout (location = 2) in float aValue;   // SurfaceVertex::value (vertex data; NaN = no data)
-//   layout (location = 3) in vec3 aColor;    // SurfaceVertex::colour (per-vertex colours)
+//   layout (location = 3) in vec3 aColor;    // SurfaceVertex::color (per-vertex colours)
 #include "baryviz/pipeline/shader.hpp"
 #include "baryviz/vis/colormap.hpp"
 #include "baryviz/vis/shaders/overlays.hpp"
@@ -31,7 +31,7 @@ struct SurfaceVertex {
     glm::vec3 position;
     glm::vec3 normal;
     float value;
-    glm::vec3 colour;
+    glm::vec3 color;
 };
 static_assert(std::is_trivially_default_constructible_v<SurfaceVertex>);
 
@@ -105,10 +105,10 @@ struct DataUniforms {
     OverlayUniforms overlay;
 
     // The colour map applied to a value (NaN: the no-data colour).
-    glm::vec3 colour_of(float value) const { return map->map(value, range); }
+    glm::vec3 color_of(float value) const { return map->map(value, range); }
     // Lighting modulation (lighting.hpp, data_floor) when lit.
-    glm::vec3 shade(const glm::vec3& colour, const glm::vec3& p, const glm::vec3& n) const {
-        return lit ? colour * data_modulation(phong, p, n) : colour;
+    glm::vec3 shade(const glm::vec3& color, const glm::vec3& p, const glm::vec3& n) const {
+        return lit ? color * data_modulation(phong, p, n) : color;
     }
 };
 

@@ -19,7 +19,7 @@ struct VertexFlatPayload {
     using Output = RegionInputVertex;
     PhongUniforms phong;
     void operator()(const SurfaceVertex& vertex, Output& o) const {
-        o.flat.colour = phong_intensity(phong, vertex.position, vertex.normal);  // vertex_color = get_result_color_lighting(...)
+        o.flat.color = phong_intensity(phong, vertex.position, vertex.normal);  // vertex_color = get_result_color_lighting(...)
         o.flat.value = vertex.value;
     }
 };
@@ -30,12 +30,12 @@ struct VertexFlatFragmentShader {
     FragmentResult operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
         const glm::vec3& coords = f.smooth.coords;
         const int corner = max_diagram_corner(coords);  // listing 4
-        glm::vec3 colour = f.flat.colour[corner];
+        glm::vec3 rgb = f.flat.color[corner];
         const int other = runner_up_corner(coords, corner);
         const float border = region_border_distance(f, corner, other);
-        if (overlay.antialias) colour = mix3(f.flat.colour[other], colour, region_weight(border));
-        if (overlay.borders) colour = mix3(colour, overlay.border_colour, line_coverage(border, overlay.border_width));
-        out = glm::vec4(apply_wireframe(f, overlay, colour), 1.0f);
+        if (overlay.antialias) rgb = mix3(f.flat.color[other], rgb, region_weight(border));
+        if (overlay.borders) rgb = mix3(rgb, overlay.border_color, line_coverage(border, overlay.border_width));
+        out = glm::vec4(apply_wireframe(f, overlay, rgb), 1.0f);
         return FragmentResult::keep;
     }
 };

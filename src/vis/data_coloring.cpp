@@ -1,4 +1,4 @@
-// The displayed data and how they are coloured (scene.hpp: displayed_data, data_colouring).
+// The displayed data and how they are coloured (scene.hpp: displayed_data, data_coloring).
 #include "baryviz/vis/average_to_vertices.hpp"
 #include "baryviz/vis/scene.hpp"
 
@@ -30,8 +30,8 @@ ElementData displayed_data(const Scene& scene, const MeshGeometry& geometry) {
     return *scene.data;
 }
 
-DataColouring data_colouring(const Scene& scene, const ElementData& displayed) {
-    DataColouring c;
+DataColoring data_coloring(const Scene& scene, const ElementData& displayed) {
+    DataColoring c;
     const std::span<const float> values(displayed.values);
     const bool signed_data = has_both_signs(values);
     RangeSpec spec;
