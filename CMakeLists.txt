@@ -71,6 +71,7 @@ baryviz_add_part(baryviz_image EXPORT image DIRS image PUBLIC baryviz_util PRIVA
 baryviz_add_part(baryviz_mesh EXPORT mesh DIRS mesh geometry PUBLIC baryviz_util glm::glm
                  PRIVATE tinyobjloader::tinyobjloader_double)
 baryviz_add_part(baryviz_vis EXPORT vis DIRS vis PUBLIC baryviz_pipeline baryviz_mesh baryviz_image)
+baryviz_add_part(baryviz_testing EXPORT testing DIRS testing PUBLIC baryviz_image)
 
 # --- The OpenGL backend: optional -------------------------------------------------------------
 set(BARYVIZ_HAVE_OPENGL OFF)
@@ -93,7 +94,7 @@ endif()
 # baryviz::baryviz: every library this build has.
 # (Plain target names, not generator expressions: install(EXPORT) rewrites only plain names.)
 add_library(baryviz_all INTERFACE)
-target_link_libraries(baryviz_all INTERFACE baryviz_vis)
+target_link_libraries(baryviz_all INTERFACE baryviz_vis baryviz_testing)
 if(BARYVIZ_HAVE_OPENGL)
   target_link_libraries(baryviz_all INTERFACE baryviz_gl)
 endif()

@@ -37,6 +37,10 @@ baryviz_add_test_part(image baryviz_image)
 baryviz_add_test_part(mesh baryviz_mesh)
 baryviz_add_test_part(geometry baryviz_mesh)
 baryviz_add_test_part(vis baryviz_vis)
+# Golden-image checks: each test works in its own directory under the build tree.
+baryviz_add_test_part(testing baryviz_testing)
+target_compile_definitions(baryviz_tests_testing PRIVATE
+  BARYVIZ_TESTING_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/testing-scratch")
 # The consumer examples' shaders, compiled with the library's own settings (examples/).
 baryviz_add_test_part(examples baryviz_pipeline baryviz_mesh baryviz_image)
 target_include_directories(baryviz_tests_examples PRIVATE ${PROJECT_SOURCE_DIR}/examples)

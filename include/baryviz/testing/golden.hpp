@@ -1,0 +1,107 @@
+#pragma once
+// Golden-image checks for your own tests: an image your code rendered is compared with a PNG
+// committed next to the tests, and a failure leaves the evidence (the actual image, the expected
+// one, a diff) in a directory a CI job can upload. No test framework is needed or included:
+// check_golden returns a GoldenResult, and one header per framework turns it into one line of
+// your test (baryviz/testing/doctest.hpp, gtest.hpp, catch2.hpp).
+//
+//   baryviz::testing::GoldenOptions options;
+//   options.golden_dir = GOLDEN_DIR;  // committed, e.g. "${CMAKE_CURRENT_SOURCE_DIR}/golden"
+//   options.output_dir = OUTPUT_DIR;  // scratch, e.g. "${CMAKE_CURRENT_BINARY_DIR}/golden-out"
+//   options.tolerance = {2, 0, 0.0, "8-bit rounding of the lighting"};  // default: bit for bit
+//   const baryviz::testing::GoldenResult r = baryviz::testing::check_golden("lit-sphere", image, options);
+//   if (!r.passed) fail_the_test(r.message());
+//
+// What a check does, with G = <golden_dir>/<name>.png and O = <output_dir>/<name>:
+//  - G exists, has the image's size and judge(G, image, tolerance).within() (image/verdict.hpp:
+//    threshold T, position tolerance P, an outlier budget): passed, status matched; nothing is
+//    written, bitwise equal or not.
+//  - Otherwise, when update is off: failed. O.actual.png is written (the image), O.expected.png
+//    when G could be read (G's pixels), O.diff.png when the sizes agree (the error mask of
+//    image/compare.hpp: green equal, yellow explained by position, red differing). message()
+//    says what differs, where the files are, and how to accept the new image.
+//  - Otherwise, when update is on (BARYVIZ_UPDATE_GOLDEN=1 in the environment by default): the
+//    image is written to G and the check passes, status created or updated, saying so. A golden
+//    that already matches within tolerance is left as it is, so that re-running every test in
+//    update mode rewrites only the goldens that failed and does not churn the committed files.
+//    (Keep it out of CI's environment: there every check would pass.)
+//  - Every call removes the files O.actual.png, O.expected.png, O.diff.png it did not write, so
+//    what output_dir holds for a name is always from its last check.
+// Every file is written atomically (util/atomic_file.hpp): a killed or failed run never leaves a
+// half-written golden or image. Missing directories (golden_dir in update mode, output_dir) are
+// created.
+//
+// What it does not do: it compares pixels, never PNG bytes (a golden re-encoded by another tool
+// still matches); it looks in one directory, with no per-platform fallback; it never decides on
+// its own that a golden is wrong (only update mode writes goldens). It does not throw for a
+// failed check, a bad name or options, or a file that cannot be read or written: those are
+// failed results with a message (status error), so a test reports them like any failure.
+//
+// Thread safety: checks of different names may run concurrently. Two concurrent checks of the
+// same name and directories in one process may not (their temporary files share a name).
+#include "baryviz/image/image.hpp"
+#include "baryviz/image/verdict.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace baryviz::testing {
+
+// The environment variable that turns update mode on: exactly "1" means on.
+inline constexpr const char* kUpdateGoldenVariable = "BARYVIZ_UPDATE_GOLDEN";
+
+// Whether the environment has BARYVIZ_UPDATE_GOLDEN=1 (read at every call).
+bool update_requested();
+
+struct GoldenOptions {
+    std::string golden_dir;  // where <name>.png is read (and written in update mode); required
+    std::string output_dir;  // where the images of a failure go; required, not golden_dir
+    Tolerance tolerance;     // default: every channel of every pixel equal
+    bool update = update_requested();
+};
+
+enum class GoldenStatus {
+    matched,       // passed: within tolerance of the golden
+    created,       // passed, update mode: there was no golden; the image was written as the golden
+    updated,       // passed, update mode: the golden differed or had another size; the image replaced it
+    differs,       // failed: more pixels unexplained than the tolerance allows
+    size_differs,  // failed: the golden has another width or height
+    missing,       // failed: there is no golden file
+    error,         // failed: a rejected name, options or image, an unreadable golden, a file not written
+};
+
+// The name of a status, as written above ("matched", "size_differs", ...).
+std::string_view status_name(GoldenStatus status);
+
+struct GoldenResult {
+    bool passed = false;
+    GoldenStatus status = GoldenStatus::error;
+    bool update = false;      // the options' update flag
+    std::string name;
+    std::string golden_path;  // <golden_dir>/<name>.png; empty when the name or options were rejected
+    Tolerance tolerance;      // the options' tolerance (its reason points at the caller's text)
+    int width = 0, height = 0;                // the image's size
+    int golden_width = 0, golden_height = 0;  // the golden's, when it was read
+    // The comparison with the golden, when the golden was read and has the image's size.
+    std::optional<Verdict> verdict;
+    // Every file this call wrote: the golden in update mode, or the images of a failure.
+    std::vector<std::string> written;
+    // For status error: what went wrong. For another failure: why its images could not be
+    // written, when they could not (otherwise empty).
+    std::string problem;
+
+    // One paragraph for a test log: what was compared and how it came out; for a failure the
+    // counts (differing, unexplained, allowed), the largest channel difference, the first
+    // differing pixels with both values, the files written, and how to accept the new image.
+    std::string message() const;
+};
+
+// Checks `image` against <golden_dir>/<name>.png as described at the top of this file.
+// A name is a plain file name without ".png": letters, digits, '_', '-', '+' and '.', not
+// starting with '.', without "..", at most 200 characters, so that it can never leave golden_dir
+// and is a valid file name on every system git runs on.
+GoldenResult check_golden(std::string_view name, const ImageRGBA8& image, const GoldenOptions& options);
+
+}  // namespace baryviz::testing

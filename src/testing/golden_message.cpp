@@ -1,0 +1,126 @@
+// GoldenResult::message(): one paragraph a person can act on from a CI log alone.
+#include "baryviz/testing/golden.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace baryviz::testing {
+namespace {
+
+// How many differing pixels a message lists (the comparison keeps a few more).
+constexpr std::size_t kListedPixels = 5;
+
+std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
+
+std::string rgba(const std::array<std::uint8_t, 4>& p) {
+    return std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]) + "," + std::to_string(p[3]);
+}
+
+std::string number(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", value);
+    return buffer;
+}
+
+// "D of N pixels differ by more than T=..., U of them ..., A allowed (...)".
+std::string counts(const Verdict& v, const Tolerance& t) {
+    const CompareResult& c = v.comparison;
+    const int max_difference = *std::max_element(c.max_abs_difference.begin(), c.max_abs_difference.end());
+    std::string s = std::to_string(c.differing_pixels) + " of " + std::to_string(c.pixel_count) +
+                    " pixels differ by more than T=" + std::to_string(t.threshold) + " (max channel difference " +
+                    std::to_string(max_difference) + "), " + std::to_string(c.unexplained_pixels) +
+                    " of them not explained by a position tolerance of P=" + std::to_string(t.position_tolerance) +
+                    " px, " + std::to_string(v.allowed) + " allowed (outlier budget " + number(t.outliers_per_100px) +
+                    " per 100 px of width + height)";
+    if (!t.reason.empty()) s += "; tolerance: " + std::string(t.reason);
+    return s;
+}
+
+std::string first_pixels(const CompareResult& c) {
+    if (c.first_differing_pixels.empty()) return {};
+    std::string s = " First differing pixels (x, row from the top: expected -> actual):";
+    const std::size_t n = std::min(kListedPixels, c.first_differing_pixels.size());
+    for (std::size_t i = 0; i < n; ++i) {
+        const DifferingPixel& p = c.first_differing_pixels[i];
+        s += std::string(i == 0 ? " " : "; ") + "(" + std::to_string(p.x) + "," + std::to_string(p.row) + ") " +
+             rgba(p.a) + " -> " + rgba(p.b);
+        if (p.explained_by_position) s += " (explained by position)";
+    }
+    return s + ".";
+}
+
+std::string files(const GoldenResult& r) {
+    std::string s;
+    if (!r.written.empty()) {
+        s = " Wrote ";
+        for (std::size_t i = 0; i < r.written.size(); ++i) {
+            s += (i == 0 ? "" : i + 1 == r.written.size() ? " and " : ", ") + r.written[i];
+        }
+        if (r.status == GoldenStatus::differs && r.written.size() == 3) {
+            s += " (diff: red differs, yellow is explained by position, green is equal)";
+        }
+        s += ".";
+    }
+    if (!r.problem.empty() && r.status != GoldenStatus::error) s += " Could not write the images: " + r.problem + ".";
+    return s;
+}
+
+std::string update_hint() {
+    return std::string(" If the new image is right, run with ") + kUpdateGoldenVariable + "=1 to accept the new image.";
+}
+
+std::string update_on() { return std::string("update mode is on (") + kUpdateGoldenVariable + "=1)"; }
+
+}  // namespace
+
+std::string_view status_name(GoldenStatus status) {
+    switch (status) {
+        case GoldenStatus::matched: return "matched";
+        case GoldenStatus::created: return "created";
+        case GoldenStatus::updated: return "updated";
+        case GoldenStatus::differs: return "differs";
+        case GoldenStatus::size_differs: return "size_differs";
+        case GoldenStatus::missing: return "missing";
+        case GoldenStatus::error: return "error";
+    }
+    return "unknown";
+}
+
+std::string GoldenResult::message() const {
+    std::string m = "golden '" + name + "' ";
+    switch (status) {
+        case GoldenStatus::matched:
+            if (verdict && verdict->comparison.bitwise_equal) {
+                m += "matches " + golden_path + " bit for bit.";
+            } else if (verdict) {
+                m += "matches " + golden_path + " within tolerance: " + counts(*verdict, tolerance) + ".";
+            }
+            if (update) m += " Although " + update_on() + ", a golden that matches is left as it is.";
+            return m;
+        case GoldenStatus::created:
+            return m + "created: wrote " + golden_path + " (" + size_text(width, height) + ") because " + update_on() +
+                   ". Look at it, then commit it.";
+        case GoldenStatus::updated:
+            m += "updated: replaced " + golden_path + ", which ";
+            if (verdict) {
+                m += "differed (" + counts(*verdict, tolerance) + ")";
+            } else {
+                m += "was " + size_text(golden_width, golden_height) + " (the image is " + size_text(width, height) + ")";
+            }
+            return m + ", because " + update_on() + ". Look at the change, then commit it.";
+        case GoldenStatus::differs:
+            return m + "differs from " + golden_path + ": " + counts(*verdict, tolerance) + "." +
+                   first_pixels(verdict->comparison) + files(*this) + update_hint();
+        case GoldenStatus::size_differs:
+            return m + "has another size: " + golden_path + " is " + size_text(golden_width, golden_height) +
+                   ", the image " + size_text(width, height) + "." + files(*this) + update_hint();
+        case GoldenStatus::missing:
+            return m + "is missing: there is no " + golden_path + "." + files(*this) + " To create it, run with " +
+                   kUpdateGoldenVariable + "=1 (or copy the actual image there), then commit it.";
+        case GoldenStatus::error:
+            return m + "could not be checked: " + problem + "." + files(*this);
+    }
+    return m;
+}
+
+}  // namespace baryviz::testing
