@@ -42,7 +42,7 @@ baryviz_add_test_part(testing baryviz_testing)
 target_compile_definitions(baryviz_tests_testing PRIVATE
   BARYVIZ_TESTING_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/testing-scratch")
 # The consumer examples' shaders, compiled with the library's own settings (examples/).
-baryviz_add_test_part(examples baryviz_pipeline baryviz_mesh baryviz_image)
+baryviz_add_test_part(examples baryviz_pipeline baryviz_mesh baryviz_image baryviz_testing)
 target_include_directories(baryviz_tests_examples PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 # Tests that run the `baryviz` executable end to end (exit codes, error messages, files written).
 baryviz_add_test_part(cli baryviz_vis)
