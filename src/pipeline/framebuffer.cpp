@@ -40,8 +40,12 @@ void Framebuffer::clear(const glm::vec4& color, float depth, int threads) {
     parallel_for(threads, height_, [&](long long row) {
         const std::size_t begin = index(0, static_cast<int>(row)), end = begin + static_cast<std::size_t>(width_);
         if (format_ == ColorFormat::rgba8) {
+            // A local copy: byte stores may alias anything reached through the closure, so a
+            // captured array would be reloaded for every pixel (3x the instructions).
+            std::uint8_t pixel[4];
+            std::memcpy(pixel, c, 4);
             std::uint8_t* p = color8_.data() + begin * 4;
-            for (std::size_t i = begin; i < end; ++i, p += 4) std::memcpy(p, c, 4);
+            for (std::size_t i = begin; i < end; ++i, p += 4) std::memcpy(p, pixel, 4);
         } else {
             std::fill(color32f_.begin() + begin, color32f_.begin() + end, color);
         }
