@@ -22,16 +22,5 @@
 #error "include Catch2 (<catch2/catch_test_macros.hpp> or <catch2/catch.hpp>) before <baryviz/testing/catch2.hpp>"
 #endif
 
-#define BARYVIZ_CATCH2_GOLDEN_(fail, name, image, options)                                                    \
-    do {                                                                                                      \
-        const ::baryviz::testing::GoldenResult baryviz_golden_result_ =                                       \
-            ::baryviz::testing::check_golden((name), (image), (options));                                     \
-        if (!baryviz_golden_result_.passed) {                                                                 \
-            fail(baryviz_golden_result_.message());                                                           \
-        } else if (baryviz_golden_result_.status != ::baryviz::testing::GoldenStatus::matched) {              \
-            BARYVIZ_CATCH2_WARN_(baryviz_golden_result_.message());                                           \
-        }                                                                                                     \
-    } while (false)
-
-#define BARYVIZ_CHECK_GOLDEN(name, image, options) BARYVIZ_CATCH2_GOLDEN_(BARYVIZ_CATCH2_FAIL_CHECK_, name, image, options)
-#define BARYVIZ_REQUIRE_GOLDEN(name, image, options) BARYVIZ_CATCH2_GOLDEN_(BARYVIZ_CATCH2_FAIL_, name, image, options)
+#define BARYVIZ_CHECK_GOLDEN(name, image, options) BARYVIZ_GOLDEN_REPORT_(BARYVIZ_CATCH2_FAIL_CHECK_, BARYVIZ_CATCH2_WARN_, name, image, options)
+#define BARYVIZ_REQUIRE_GOLDEN(name, image, options) BARYVIZ_GOLDEN_REPORT_(BARYVIZ_CATCH2_FAIL_, BARYVIZ_CATCH2_WARN_, name, image, options)

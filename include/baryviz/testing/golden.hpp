@@ -105,3 +105,17 @@ struct GoldenResult {
 GoldenResult check_golden(std::string_view name, const ImageRGBA8& image, const GoldenOptions& options);
 
 }  // namespace baryviz::testing
+
+// For the framework adapters (doctest.hpp, catch2.hpp): check_golden, then the framework's
+// fail(message) when the check failed, or its note(message) when it wrote a golden (update
+// mode), so the log names every file that changed.
+#define BARYVIZ_GOLDEN_REPORT_(fail, note, name, image, options)                                         \
+    do {                                                                                                \
+        const ::baryviz::testing::GoldenResult baryviz_golden_result_ =                                 \
+            ::baryviz::testing::check_golden((name), (image), (options));                               \
+        if (!baryviz_golden_result_.passed) {                                                           \
+            fail(baryviz_golden_result_.message());                                                     \
+        } else if (baryviz_golden_result_.status != ::baryviz::testing::GoldenStatus::matched) {        \
+            note(baryviz_golden_result_.message());                                                     \
+        }                                                                                               \
+    } while (false)
