@@ -1,6 +1,11 @@
 #pragma once
-// In-memory images, in PNG layout: row 0 is the TOP row, pixels are RGBA, 8 bits a channel.
+// In-memory images, in PNG layout: row 0 is the TOP row, pixels are RGBA, four channels a pixel.
 //
+// Three channel types, one layout:
+//  - ImageRGBA8   8-bit channels, 0..255: what PNGs hold and what an RGBA8 target reads back;
+//  - ImageRGBA16  16-bit channels, 0..65535: 16-bit PNGs (GPU capture tools write them);
+//  - ImageRGBA32F 32-bit float channels: an RGBA32F target, a depth buffer (depth in every
+//                 colour channel, alpha 1), PFM files.
 // The rasterizer's framebuffer uses OpenGL's window convention (row 0 at the bottom); it is
 // converted to this layout once, when an image is read back (see pipeline/framebuffer.hpp).
 #include "baryviz/util/default_init_allocator.hpp"
@@ -11,27 +16,35 @@
 
 namespace baryviz {
 
-struct ImageRGBA8 {
+template <class Channel>
+struct RgbaImage {
+    using channel_type = Channel;
+    static constexpr int kChannels = 4;
+
     int width = 0;
     int height = 0;
-    using Pixels = std::vector<std::uint8_t, DefaultInitAllocator<std::uint8_t>>;
-    Pixels pixels;  // width * height * 4 bytes, row-major, top row first
+    using Pixels = std::vector<Channel, DefaultInitAllocator<Channel>>;
+    Pixels pixels;  // width * height * 4 channels, row-major, top row first
 
-    ImageRGBA8() = default;
-    ImageRGBA8(int w, int h) : width(w), height(h), pixels(static_cast<std::size_t>(w) * h * 4, 0) {}  // all zero
+    RgbaImage() = default;
+    RgbaImage(int w, int h) : width(w), height(h), pixels(static_cast<std::size_t>(w) * h * 4, Channel{}) {}  // all zero
     // Contents unspecified: for a caller that writes every pixel next (a read-back).
-    static ImageRGBA8 uninitialized(int w, int h) {
-        ImageRGBA8 image;
+    static RgbaImage uninitialized(int w, int h) {
+        RgbaImage image;
         image.width = w;
         image.height = h;
         image.pixels.resize(static_cast<std::size_t>(w) * h * 4);
         return image;
     }
 
-    std::uint8_t* at(int x, int row) { return pixels.data() + (static_cast<std::size_t>(row) * width + x) * 4; }
-    const std::uint8_t* at(int x, int row) const {
+    Channel* at(int x, int row) { return pixels.data() + (static_cast<std::size_t>(row) * width + x) * 4; }
+    const Channel* at(int x, int row) const {
         return pixels.data() + (static_cast<std::size_t>(row) * width + x) * 4;
     }
 };
+
+using ImageRGBA8 = RgbaImage<std::uint8_t>;
+using ImageRGBA16 = RgbaImage<std::uint16_t>;
+using ImageRGBA32F = RgbaImage<float>;
 
 }  // namespace baryviz
