@@ -1,56 +1,34 @@
-// PNG reading and writing with stb_image and stb_image_write. Their implementations come
-// compiled from Debian's libstb (linked PRIVATE into baryviz_image), so this file only includes
-// the declarations and must not define STB_IMAGE_IMPLEMENTATION / STB_IMAGE_WRITE_IMPLEMENTATION.
+// PNG reading and writing with stb_image and stb_image_write, and 16-bit writing with libpng.
+// stb's implementations come compiled from Debian's libstb (linked PRIVATE into baryviz_image),
+// so this file only includes the declarations and must not define STB_IMAGE_IMPLEMENTATION /
+// STB_IMAGE_WRITE_IMPLEMENTATION.
 #include "baryviz/image/png.hpp"
+
+#include "file_bytes.hpp"
 
 #include "baryviz/util/atomic_file.hpp"
 #include "baryviz/util/error.hpp"
 
+#include <png.h>
 #include <stb_image.h>
 #include <stb_image_write.h>
+#include <zlib.h>
 
 #include <array>
-#include <cerrno>
 #include <climits>
+#include <csetjmp>
+#include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <string_view>
 
 namespace baryviz {
 namespace {
 
+using detail::quoted;
+using detail::size_text;
+
 constexpr std::uint8_t kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
-
-std::string quoted(const std::string& name) { return "'" + name + "'"; }
-
-bool size_is_sane(long long width, long long height) {
-    return width >= 1 && height >= 1 && width <= kMaxImageSide && height <= kMaxImageSide &&
-           width * height <= kMaxImagePixels;
-}
-
-std::string size_text(long long width, long long height) {
-    return std::to_string(width) + "x" + std::to_string(height);
-}
-
-std::vector<std::uint8_t> read_whole_file(const std::string& path) {
-    std::error_code ignored;
-    if (std::filesystem::is_directory(path, ignored)) throw InputError("cannot read " + quoted(path) + ": is a directory");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError("cannot read " + quoted(path) + ": " + std::strerror(errno));
-    std::vector<std::uint8_t> bytes;
-    char chunk[1 << 16];
-    while (in) {
-        in.read(chunk, sizeof chunk);
-        bytes.insert(bytes.end(), chunk, chunk + in.gcount());
-        if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
-            throw InputError("cannot read " + quoted(path) + ": file larger than 2 GiB");
-        }
-    }
-    if (in.bad()) throw InputError("cannot read " + quoted(path) + ": read error");
-    return bytes;
-}
 
 // CRC-32 as PNG uses it (ISO 3309 / ITU-T V.42, reflected polynomial 0xEDB88320).
 std::uint32_t crc32(const std::uint8_t* data, std::size_t size) {
@@ -99,6 +77,9 @@ void check_chunks(const std::vector<std::uint8_t>& bytes, const std::string& nam
 struct StbFree {
     void operator()(unsigned char* p) const { stbi_image_free(p); }
 };
+struct StbFree16 {
+    void operator()(stbi_us* p) const { stbi_image_free(p); }
+};
 
 void append_to_vector(void* context, void* data, int size) {
     auto* out = static_cast<std::vector<std::uint8_t>*>(context);
@@ -106,9 +87,8 @@ void append_to_vector(void* context, void* data, int size) {
     out->insert(out->end(), bytes, bytes + size);
 }
 
-}  // namespace
-
-ImageRGBA8 decode_png(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+// The checks both decoders make before stb_image sees the bytes: signature, chunks, size.
+void check_png(const std::vector<std::uint8_t>& bytes, const std::string& name) {
     if (bytes.size() < sizeof kPngSignature || std::memcmp(bytes.data(), kPngSignature, sizeof kPngSignature) != 0) {
         throw InputError(quoted(name) + " is not a PNG file (bad signature)");
     }
@@ -116,20 +96,24 @@ ImageRGBA8 decode_png(const std::vector<std::uint8_t>& bytes, const std::string&
         throw InputError(quoted(name) + ": PNG larger than 2 GiB");
     }
     check_chunks(bytes, name);
-    const int length = static_cast<int>(bytes.size());
     int width = 0, height = 0, channels = 0;
-    if (!stbi_info_from_memory(bytes.data(), length, &width, &height, &channels)) {
+    if (!stbi_info_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels)) {
         throw InputError(quoted(name) + ": corrupt PNG (" + stbi_failure_reason() + ")");
     }
-    if (!size_is_sane(width, height)) {
-        throw InputError(quoted(name) + ": image size " + size_text(width, height) + " is out of range (at most " +
-                         std::to_string(kMaxImageSide) + " a side and " + std::to_string(kMaxImagePixels) +
-                         " pixels)");
+    if (!detail::image_size_is_sane(width, height)) {
+        throw InputError(quoted(name) + ": " + detail::size_out_of_range(width, height));
     }
     // Row 0 of the PNG stays row 0 of the image, whatever another caller set globally.
     stbi_set_flip_vertically_on_load_thread(0);
+}
+
+}  // namespace
+
+ImageRGBA8 decode_png(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+    check_png(bytes, name);
+    int width = 0, height = 0, channels = 0;
     std::unique_ptr<unsigned char, StbFree> decoded(
-        stbi_load_from_memory(bytes.data(), length, &width, &height, &channels, 4));
+        stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4));
     if (!decoded) {
         throw InputError(quoted(name) + ": corrupt or truncated PNG (" + stbi_failure_reason() + ")");
     }
@@ -138,10 +122,10 @@ ImageRGBA8 decode_png(const std::vector<std::uint8_t>& bytes, const std::string&
     return image;
 }
 
-ImageRGBA8 read_png(const std::string& path) { return decode_png(read_whole_file(path), path); }
+ImageRGBA8 read_png(const std::string& path) { return decode_png(detail::read_whole_file(path), path); }
 
 std::vector<std::uint8_t> encode_png(const ImageRGBA8& image, const std::string& name) {
-    if (!size_is_sane(image.width, image.height)) {
+    if (!detail::image_size_is_sane(image.width, image.height)) {
         throw InputError("cannot write " + quoted(name) + ": image size " + size_text(image.width, image.height) +
                          " is out of range");
     }
@@ -167,5 +151,167 @@ void write_png(const std::string& path, const ImageRGBA8& image) {
     const std::vector<std::uint8_t> bytes = encode_png(image, path);
     write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
+
+// --- 16 bits a channel ----------------------------------------------------------------------
+
+ImageRGBA16 decode_png16(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+    check_png(bytes, name);
+    int width = 0, height = 0, channels = 0;
+    // stb_image widens samples of fewer bits exactly: to 8 bits by replication (×255, ×85, ×17
+    // for 1, 2, 4 bits), then 8 -> 16 as (v << 8) | v = v × 257.
+    std::unique_ptr<stbi_us, StbFree16> decoded(
+        stbi_load_16_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4));
+    if (!decoded) {
+        throw InputError(quoted(name) + ": corrupt or truncated PNG (" + stbi_failure_reason() + ")");
+    }
+    ImageRGBA16 image(width, height);
+    std::memcpy(image.pixels.data(), decoded.get(), image.pixels.size() * sizeof(std::uint16_t));
+    return image;
+}
+
+ImageRGBA16 read_png16(const std::string& path) { return decode_png16(detail::read_whole_file(path), path); }
+
+namespace {
+
+// libpng reports errors through a callback that must not return: it records the message and
+// longjmps back to write_png16_rows's setjmp. No C++ exception ever crosses libpng's C frames.
+struct PngWriteContext {
+    std::vector<std::uint8_t>* out = nullptr;
+    char message[200] = {};
+};
+
+void png_error_longjmp(png_structp png, png_const_charp message) {
+    auto* context = static_cast<PngWriteContext*>(png_get_error_ptr(png));
+    std::snprintf(context->message, sizeof context->message, "%s", message != nullptr ? message : "unknown error");
+    for (char& c : context->message) {
+        if (c == '\n' || c == '\r') c = ' ';  // one line
+    }
+    png_longjmp(png, 1);
+}
+
+void png_ignore_warning(png_structp, png_const_charp) {}
+
+void png_append(png_structp png, png_bytep data, png_size_t length) {
+    auto* context = static_cast<PngWriteContext*>(png_get_io_ptr(png));
+    try {
+        context->out->insert(context->out->end(), data, data + length);
+    } catch (...) {
+        png_error(png, "out of memory");
+    }
+}
+
+void png_no_flush(png_structp) {}
+
+// Everything between setjmp and a possible longjmp: only trivially destructible locals, so
+// nothing is skipped when libpng jumps back. Returns false after an error.
+bool write_png16_rows(png_structp png, png_infop info, const ImageRGBA16& image, std::uint8_t* row) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 16,
+                 PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    // Fixed settings (not libpng's defaults, which a distribution could change).
+    png_set_compression_level(png, 6);
+    png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
+    png_set_compression_mem_level(png, 8);
+    png_set_compression_window_bits(png, 15);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
+    png_write_info(png, info);
+    const std::size_t samples = static_cast<std::size_t>(image.width) * 4;
+    for (int y = 0; y < image.height; ++y) {
+        const std::uint16_t* in = image.at(0, y);
+        for (std::size_t i = 0; i < samples; ++i) {  // PNG samples are big-endian
+            row[2 * i] = static_cast<std::uint8_t>(in[i] >> 8);
+            row[2 * i + 1] = static_cast<std::uint8_t>(in[i] & 0xFF);
+        }
+        png_write_row(png, row);
+    }
+    png_write_end(png, nullptr);
+    return true;
+}
+
+struct PngWriteStruct {
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    ~PngWriteStruct() { png_destroy_write_struct(&png, info != nullptr ? &info : nullptr); }
+};
+
+}  // namespace
+
+std::vector<std::uint8_t> encode_png16(const ImageRGBA16& image, const std::string& name) {
+    if (!detail::image_size_is_sane(image.width, image.height)) {
+        throw InputError("cannot write " + quoted(name) + ": image size " + size_text(image.width, image.height) +
+                         " is out of range");
+    }
+    const std::size_t expected = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4;
+    if (image.pixels.size() != expected) {
+        throw InputError("cannot write " + quoted(name) + ": pixel buffer holds " +
+                         std::to_string(image.pixels.size()) + " samples, " + size_text(image.width, image.height) +
+                         " RGBA needs " + std::to_string(expected));
+    }
+    std::vector<std::uint8_t> out;
+    out.reserve(expected + 1024);
+    std::vector<std::uint8_t> row(static_cast<std::size_t>(image.width) * 8);
+    PngWriteContext context;
+    context.out = &out;
+    PngWriteStruct s;
+    s.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &context, png_error_longjmp, png_ignore_warning);
+    if (s.png == nullptr) throw InputError("cannot write " + quoted(name) + ": libpng could not be initialised");
+    s.info = png_create_info_struct(s.png);
+    if (s.info == nullptr) throw InputError("cannot write " + quoted(name) + ": libpng could not be initialised");
+    png_set_write_fn(s.png, &context, png_append, png_no_flush);
+    if (!write_png16_rows(s.png, s.info, image, row.data())) {
+        throw InputError("cannot write " + quoted(name) + ": 16-bit PNG encoding failed (" + context.message + ")");
+    }
+    return out;
+}
+
+void write_png16(const std::string& path, const ImageRGBA16& image) {
+    const std::vector<std::uint8_t> bytes = encode_png16(image, path);
+    write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+// --- The header -------------------------------------------------------------------------------
+
+int PngHeader::channels() const {
+    switch (color_type) {
+        case 0: return 1;
+        case 4: return 2;
+        case 6: return 4;
+        default: return 3;  // 2 RGB, 3 palette
+    }
+}
+
+PngHeader parse_png_header(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+    if (bytes.size() < sizeof kPngSignature || std::memcmp(bytes.data(), kPngSignature, sizeof kPngSignature) != 0) {
+        throw InputError(quoted(name) + " is not a PNG file (bad signature)");
+    }
+    if (bytes.size() < 33) throw InputError(quoted(name) + ": truncated PNG (no complete IHDR chunk)");
+    if (be32(bytes.data() + 8) != 13 || std::memcmp(bytes.data() + 12, "IHDR", 4) != 0) {
+        throw InputError(quoted(name) + ": corrupt PNG (first chunk is not a 13-byte IHDR)");
+    }
+    const std::uint32_t width = be32(bytes.data() + 16), height = be32(bytes.data() + 20);
+    if (width == 0 || height == 0 || width > 0x7FFFFFFFu || height > 0x7FFFFFFFu) {
+        throw InputError(quoted(name) + ": corrupt PNG (IHDR size " + size_text(width, height) + ")");
+    }
+    PngHeader h;
+    h.width = static_cast<int>(width);
+    h.height = static_cast<int>(height);
+    h.bit_depth = bytes[24];
+    h.color_type = bytes[25];
+    const int d = h.bit_depth;
+    bool valid = false;
+    switch (h.color_type) {
+        case 0: valid = d == 1 || d == 2 || d == 4 || d == 8 || d == 16; break;
+        case 3: valid = d == 1 || d == 2 || d == 4 || d == 8; break;
+        case 2: case 4: case 6: valid = d == 8 || d == 16; break;
+        default: break;
+    }
+    if (!valid) {
+        throw InputError(quoted(name) + ": corrupt PNG (bit depth " + std::to_string(d) + " with colour type " +
+                         std::to_string(h.color_type) + ")");
+    }
+    return h;
+}
+
+PngHeader read_png_header(const std::string& path) { return parse_png_header(detail::read_file_prefix(path, 33), path); }
 
 }  // namespace baryviz

@@ -16,6 +16,12 @@
 
 namespace baryviz {
 
+// Largest image a file reader accepts or a writer writes (png.hpp, pfm.hpp): each side at most
+// kMaxImageSide pixels and at most kMaxImagePixels pixels in all (1 GiB of RGBA8, 4 GiB of
+// RGBA32F). Anything bigger is refused as absurd, before any pixel memory is allocated.
+inline constexpr int kMaxImageSide = 32768;
+inline constexpr long long kMaxImagePixels = 1LL << 28;
+
 template <class Channel>
 struct RgbaImage {
     using channel_type = Channel;

@@ -1,9 +1,10 @@
 #pragma once
-// Reading and writing PNG files (stb_image / stb_image_write).
+// Reading and writing PNG files: 8-bit (stb_image / stb_image_write) and 16-bit (stb_image reads,
+// libpng writes: stb_image_write has no 16-bit output).
 //
-// Conventions (see image.hpp): row 0 of an ImageRGBA8 is the TOP row of the PNG, pixels are
-// RGBA with 8 bits a channel. No vertical flip happens here; the framebuffer's bottom-up rows
-// are converted once, when it is read back.
+// Conventions (see image.hpp): row 0 of an image is the TOP row of the PNG, pixels are RGBA with
+// 8 (ImageRGBA8) or 16 (ImageRGBA16) bits a channel. No vertical flip happens here; the
+// framebuffer's bottom-up rows are converted once, when it is read back.
 //
 // Errors caused by the file (missing, unreadable, not a PNG, truncated or corrupt, too large,
 // unwritable path) are thrown as baryviz::InputError with a one-line message naming the file.
@@ -15,10 +16,7 @@
 
 namespace baryviz {
 
-// Largest image read_png accepts or write_png writes: each side at most kMaxImageSide pixels and
-// at most kMaxImagePixels pixels in all (1 GiB of RGBA8). Anything bigger is refused as absurd.
-inline constexpr int kMaxImageSide = 32768;
-inline constexpr long long kMaxImagePixels = 1LL << 28;
+// The largest image read or written: kMaxImageSide and kMaxImagePixels (image.hpp).
 
 // Reads a PNG of any colour type (grey, grey+alpha, RGB, RGBA, palette) and converts it to RGBA8:
 // grey g becomes (g, g, g, 255), a missing alpha channel becomes 255, 16-bit channels keep their
@@ -37,5 +35,49 @@ std::vector<std::uint8_t> encode_png(const ImageRGBA8& image, const std::string&
 // Writes encode_png(image) to `path` atomically (util/atomic_file.hpp): on any failure no file,
 // and no temporary file, is left behind, and an existing file at `path` is untouched.
 void write_png(const std::string& path, const ImageRGBA8& image);
+
+// --- 16 bits a channel --------------------------------------------------------------------------
+
+// Reads a PNG of any colour type and bit depth at 16 bits a channel: 16-bit samples exactly as
+// stored; samples of fewer bits widened exactly, v * 65535 / (2^bits - 1) (8-bit v becomes
+// v * 257, so read_png16 then >> 8 gives read_png's pixels); grey g becomes (g, g, g, 65535) and
+// a missing alpha channel 65535. The same checks and errors as read_png (signature, chunk CRCs,
+// IEND, the size limits).
+ImageRGBA16 read_png16(const std::string& path);
+
+// Decodes PNG bytes already in memory at 16 bits; `name` is the file name used in error messages.
+ImageRGBA16 decode_png16(const std::vector<std::uint8_t>& bytes, const std::string& name);
+
+// Encodes an image as a 16-bit RGBA PNG (colour type 6, bit depth 16, no interlacing, no
+// ancillary chunks) with libpng. zlib level 6, the default strategy and all five filters with
+// libpng's heuristic are fixed here, so the bytes depend only on the pixels (and on the libpng
+// and zlib versions linked). Throws InputError as encode_png does, and when libpng reports an
+// error (the message is libpng's, on one line).
+std::vector<std::uint8_t> encode_png16(const ImageRGBA16& image, const std::string& name = "image");
+
+// Writes encode_png16(image) to `path` atomically, as write_png does.
+void write_png16(const std::string& path, const ImageRGBA16& image);
+
+// --- The header -------------------------------------------------------------------------------
+
+// What a PNG's IHDR chunk says, without decoding any pixel.
+struct PngHeader {
+    int width = 0;
+    int height = 0;
+    int bit_depth = 0;   // bits a sample: 1, 2, 4, 8 or 16 (a palette index for colour type 3)
+    int color_type = 0;  // 0 grey, 2 RGB, 3 palette, 4 grey + alpha, 6 RGBA
+    // Channels the file stores: 1 grey, 2 grey + alpha, 3 RGB or palette, 4 RGBA. (A palette with
+    // a tRNS chunk still counts 3: only IHDR is read.)
+    int channels() const;
+};
+
+// The IHDR of PNG bytes (only the first 33 bytes are needed). Throws InputError when the bytes do
+// not start with the PNG signature and an IHDR chunk, or when its bit depth and colour type are
+// not a combination PNG allows. Does not check the size limits, CRCs or the rest of the file
+// (decode_png and decode_png16 do).
+PngHeader parse_png_header(const std::vector<std::uint8_t>& bytes, const std::string& name);
+
+// parse_png_header of the first 33 bytes of the file at `path`.
+PngHeader read_png_header(const std::string& path);
 
 }  // namespace baryviz
