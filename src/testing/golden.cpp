@@ -35,13 +35,14 @@ bool same_directory(const std::string& a, const std::string& b) {
 }
 
 // Why the call cannot be carried out at all; empty when it can.
-std::string rejected(std::string_view name, const ImageRGBA8& image, const GoldenOptions& options) {
+std::string rejected(std::string_view name, const std::string& golden_dir, bool explicit_path, const ImageRGBA8& image,
+                     const GoldenOptions& options) {
     if (const std::string problem = detail::golden_name_problem(name); !problem.empty()) return "the name " + problem;
-    if (options.golden_dir.empty()) return "GoldenOptions::golden_dir is empty";
+    if (golden_dir.empty()) return "GoldenOptions::golden_dir is empty";
     if (options.output_dir.empty()) return "GoldenOptions::output_dir is empty";
-    if (same_directory(options.golden_dir, options.output_dir)) {
-        return "GoldenOptions::output_dir is golden_dir ('" + options.golden_dir +
-               "'): the images of a failure would be mixed with the goldens";
+    if (same_directory(golden_dir, options.output_dir)) {
+        return std::string("GoldenOptions::output_dir is ") + (explicit_path ? "the golden's directory" : "golden_dir") +
+               " ('" + golden_dir + "'): the images of a failure would be mixed with the goldens";
     }
     const Tolerance& t = options.tolerance;
     if (t.threshold < 0 || t.threshold > 255) return "the tolerance's threshold " + std::to_string(t.threshold) + " is not in 0..255";
@@ -76,22 +77,26 @@ std::string lfs_hint(const std::string& path) {
 
 }  // namespace
 
-GoldenResult check_golden(std::string_view name, const ImageRGBA8& image, const GoldenOptions& options) {
+namespace {
+
+// check_golden with the golden at `golden_path` (empty: <golden_dir>/<name>.png) in `golden_dir`.
+GoldenResult check(std::string_view name, const std::string& golden_path, const std::string& golden_dir,
+                   const ImageRGBA8& image, const GoldenOptions& options) {
     GoldenResult r;
     r.name = std::string(name);
     r.update = options.update;
     r.tolerance = options.tolerance;
     r.width = image.width;
     r.height = image.height;
-    if (std::string problem = rejected(name, image, options); !problem.empty()) {
+    if (std::string problem = rejected(name, golden_dir, !golden_path.empty(), image, options); !problem.empty()) {
         r.problem = std::move(problem);
         return r;  // nothing is read, written or removed: the paths may not even be sane
     }
-    r.golden_path = (fs::path(options.golden_dir) / (r.name + ".png")).string();
+    r.golden_path = golden_path.empty() ? (fs::path(golden_dir) / (r.name + ".png")).string() : golden_path;
 
     // Update mode: the image becomes the golden, and the check passes.
     auto accept = [&](GoldenStatus status) {
-        if (detail::write_golden(r, options.golden_dir, image)) {
+        if (detail::write_golden(r, golden_dir, image)) {
             r.passed = true;
             r.status = status;
         }
@@ -137,6 +142,28 @@ GoldenResult check_golden(std::string_view name, const ImageRGBA8& image, const 
         fail(GoldenStatus::differs, &golden, &r.verdict->comparison.error_mask);
     }
     return r;
+}
+
+}  // namespace
+
+GoldenResult check_golden(std::string_view name, const ImageRGBA8& image, const GoldenOptions& options) {
+    return check(name, {}, options.golden_dir, image, options);
+}
+
+GoldenResult check_golden_file(std::string_view name, const std::string& golden_path, const ImageRGBA8& image,
+                               const GoldenOptions& options) {
+    if (golden_path.empty()) {
+        GoldenResult r;
+        r.name = std::string(name);
+        r.update = options.update;
+        r.tolerance = options.tolerance;
+        r.width = image.width;
+        r.height = image.height;
+        r.problem = "the golden's path is empty";
+        return r;
+    }
+    const fs::path parent = fs::path(golden_path).parent_path();
+    return check(name, golden_path, parent.empty() ? std::string(".") : parent.string(), image, options);
 }
 
 }  // namespace baryviz::testing

@@ -104,6 +104,12 @@ struct GoldenResult {
 // and is a valid file name on every system git runs on.
 GoldenResult check_golden(std::string_view name, const ImageRGBA8& image, const GoldenOptions& options);
 
+// The same check with the golden at `golden_path` instead of <golden_dir>/<name>.png, for goldens
+// a manifest lists (manifest.hpp: its `file` column); golden_dir is not used, but output_dir
+// still must not be the golden's directory. `name` names the images of a failure, as above.
+GoldenResult check_golden_file(std::string_view name, const std::string& golden_path, const ImageRGBA8& image,
+                               const GoldenOptions& options);
+
 }  // namespace baryviz::testing
 
 // For the framework adapters (doctest.hpp, catch2.hpp): check_golden, then the framework's
