@@ -1,7 +1,7 @@
 // The log-log plotter (plot.hpp).
 #include "plot.hpp"
 
-#include "baryviz/vis/text.hpp"
+#include "baryviz/image/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -73,21 +73,21 @@ void draw_panel(ImageRGBA8& image, const PlotPanel& panel, int left, int top, in
         const double gx = sx(std::pow(10.0, e));
         line(image, gx, y0, gx, y1, 0, kGrid);
         const std::string label = decade_label(std::pow(10.0, e));
-        vis::draw_text(image, static_cast<int>(gx) - vis::text_width(label, 2) / 2, y1 + 8, label, 2, kBlack);
+        draw_text(image, static_cast<int>(gx) - text_width(label, 2) / 2, y1 + 8, label, 2, kBlack);
     }
     for (int e = static_cast<int>(ay0); e <= static_cast<int>(ay1); ++e) {
         const double gy = sy(std::pow(10.0, e));
         line(image, x0, gy, x1, gy, 0, kGrid);
         const std::string label = decade_label(std::pow(10.0, e));
-        vis::draw_text(image, x0 - 8 - vis::text_width(label, 2), static_cast<int>(gy) - 7, label, 2, kBlack);
+        draw_text(image, x0 - 8 - text_width(label, 2), static_cast<int>(gy) - 7, label, 2, kBlack);
     }
     line(image, x0, y0, x0, y1, 0, kBlack);
     line(image, x0, y1, x1, y1, 0, kBlack);
     line(image, x0, y0, x1, y0, 0, kBlack);
     line(image, x1, y0, x1, y1, 0, kBlack);
-    vis::draw_text(image, left + (width - vis::text_width(panel.title, 2)) / 2, top + 10, panel.title, 2, kBlack);
-    vis::draw_text(image, x0 + (x1 - x0 - vis::text_width(panel.x_label, 2)) / 2, y1 + 36, panel.x_label, 2, kBlack);
-    vis::draw_text(image, left + 6, top + 38, panel.y_label, 2, kBlack);
+    draw_text(image, left + (width - text_width(panel.title, 2)) / 2, top + 10, panel.title, 2, kBlack);
+    draw_text(image, x0 + (x1 - x0 - text_width(panel.x_label, 2)) / 2, y1 + 36, panel.x_label, 2, kBlack);
+    draw_text(image, left + 6, top + 38, panel.y_label, 2, kBlack);
 
     // Slope-1 guide (cost proportional to x) through the first series' first point.
     if (!panel.series.empty() && !panel.series[0].points.empty()) {
@@ -102,11 +102,11 @@ void draw_panel(ImageRGBA8& image, const PlotPanel& panel, int left, int top, in
         }
         for (const auto& p : s.points) dot(image, static_cast<int>(sx(p[0])), static_cast<int>(sy(p[1])), 4, s.color);
         line(image, x0 + 12, legend_y + 7, x0 + 40, legend_y + 7, 1, s.color);
-        vis::draw_text(image, x0 + 48, legend_y, s.name, 2, kBlack);
+        draw_text(image, x0 + 48, legend_y, s.name, 2, kBlack);
         legend_y += 24;
     }
     line(image, x0 + 12, legend_y + 7, x0 + 40, legend_y + 7, 0, kGuide, 6);
-    vis::draw_text(image, x0 + 48, legend_y, "linear (slope 1)", 2, kBlack);
+    draw_text(image, x0 + 48, legend_y, "linear (slope 1)", 2, kBlack);
 }
 
 }  // namespace
@@ -116,7 +116,7 @@ ImageRGBA8 plot_panels(const std::vector<PlotPanel>& panels, const std::string& 
     const int title_height = 40;
     ImageRGBA8 image(panel_width * static_cast<int>(std::max<std::size_t>(panels.size(), 1)), panel_height + title_height);
     std::fill(image.pixels.begin(), image.pixels.end(), std::uint8_t{255});
-    vis::draw_text(image, (image.width - vis::text_width(title, 2)) / 2, 10, title, 2, kBlack);
+    draw_text(image, (image.width - text_width(title, 2)) / 2, 10, title, 2, kBlack);
     for (std::size_t i = 0; i < panels.size(); ++i) {
         draw_panel(image, panels[i], static_cast<int>(i) * panel_width, title_height, panel_width, panel_height);
     }

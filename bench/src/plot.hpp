@@ -1,7 +1,7 @@
 #pragma once
 // A tiny log-log line plotter for the scaling figure: panels side by side, each with series of
 // (x, y) points drawn as lines with markers, a dotted slope-1 guide ("linear") through the first
-// point of the first series, decade grid lines and labels (vis::draw_text). Pixels are written
+// point of the first series, decade grid lines and labels (draw_text). Pixels are written
 // directly into an ImageRGBA8; no plotting package is needed.
 #include "baryviz/image/image.hpp"
 

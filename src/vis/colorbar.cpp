@@ -2,7 +2,7 @@
 #include "baryviz/vis/colorbar.hpp"
 
 #include "baryviz/pipeline/framebuffer.hpp"
-#include "baryviz/vis/text.hpp"
+#include "baryviz/image/text.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,7 @@
 // Bitmap text with stb_easy_font (text.hpp).
-#include "baryviz/vis/text.hpp"
+#include "baryviz/image/text.hpp"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@
 #pragma GCC diagnostic pop
 #endif
 
-namespace baryviz::vis {
+namespace baryviz {
 
 namespace {
 
@@ -70,4 +71,4 @@ int text_height(std::string_view text, int scale) {
     return scale * stb_easy_font_height(buffer.data());
 }
 
-}  // namespace baryviz::vis
+}  // namespace baryviz
