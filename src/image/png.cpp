@@ -204,10 +204,10 @@ void png_no_flush(png_structp) {}
 
 // Everything between setjmp and a possible longjmp: only trivially destructible locals, so
 // nothing is skipped when libpng jumps back. Returns false after an error.
-bool write_png16_rows(png_structp png, png_infop info, const ImageRGBA16& image, std::uint8_t* row) {
+bool write_png16_rows(png_structp png, png_infop info, const ImageRGBA16& image, bool grey, std::uint8_t* row) {
     if (setjmp(png_jmpbuf(png))) return false;
     png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 16,
-                 PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+                 grey ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     // Fixed settings (not libpng's defaults, which a distribution could change).
     png_set_compression_level(png, 6);
     png_set_compression_strategy(png, Z_DEFAULT_STRATEGY);
@@ -215,12 +215,14 @@ bool write_png16_rows(png_structp png, png_infop info, const ImageRGBA16& image,
     png_set_compression_window_bits(png, 15);
     png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
     png_write_info(png, info);
-    const std::size_t samples = static_cast<std::size_t>(image.width) * 4;
+    const std::size_t samples = static_cast<std::size_t>(image.width) * (grey ? 1 : 4);
+    const std::size_t stride = grey ? 4 : 1;  // grey: the R of every pixel
     for (int y = 0; y < image.height; ++y) {
         const std::uint16_t* in = image.at(0, y);
         for (std::size_t i = 0; i < samples; ++i) {  // PNG samples are big-endian
-            row[2 * i] = static_cast<std::uint8_t>(in[i] >> 8);
-            row[2 * i + 1] = static_cast<std::uint8_t>(in[i] & 0xFF);
+            const std::uint16_t v = in[i * stride];
+            row[2 * i] = static_cast<std::uint8_t>(v >> 8);
+            row[2 * i + 1] = static_cast<std::uint8_t>(v & 0xFF);
         }
         png_write_row(png, row);
     }
@@ -236,7 +238,7 @@ struct PngWriteStruct {
 
 }  // namespace
 
-std::vector<std::uint8_t> encode_png16(const ImageRGBA16& image, const std::string& name) {
+std::vector<std::uint8_t> encode_png16(const ImageRGBA16& image, const std::string& name, Png16Channels channels) {
     if (!detail::image_size_is_sane(image.width, image.height)) {
         throw InputError("cannot write " + quoted(name) + ": image size " + size_text(image.width, image.height) +
                          " is out of range");
@@ -258,14 +260,14 @@ std::vector<std::uint8_t> encode_png16(const ImageRGBA16& image, const std::stri
     s.info = png_create_info_struct(s.png);
     if (s.info == nullptr) throw InputError("cannot write " + quoted(name) + ": libpng could not be initialised");
     png_set_write_fn(s.png, &context, png_append, png_no_flush);
-    if (!write_png16_rows(s.png, s.info, image, row.data())) {
+    if (!write_png16_rows(s.png, s.info, image, channels == Png16Channels::grey, row.data())) {
         throw InputError("cannot write " + quoted(name) + ": 16-bit PNG encoding failed (" + context.message + ")");
     }
     return out;
 }
 
-void write_png16(const std::string& path, const ImageRGBA16& image) {
-    const std::vector<std::uint8_t> bytes = encode_png16(image, path);
+void write_png16(const std::string& path, const ImageRGBA16& image, Png16Channels channels) {
+    const std::vector<std::uint8_t> bytes = encode_png16(image, path, channels);
     write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 

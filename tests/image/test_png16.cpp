@@ -71,6 +71,31 @@ TEST_CASE("png16: 0x1234 and 0x1235 stay apart (not reduced to 8 bits); the 8-bi
     CHECK(dir.entries() == std::vector<std::string>{"deep.png"});  // no temporary left
 }
 
+TEST_CASE("png16: grey stores R alone as a 16-bit grey PNG, read back as (g, g, g, 65535)") {
+    ImageRGBA16 image(3, 2);
+    for (int y = 0; y < 2; ++y) {
+        for (int x = 0; x < 3; ++x) {
+            std::uint16_t* p = image.at(x, y);
+            p[0] = static_cast<std::uint16_t>(0x1234 + 7 * x + 1000 * y);
+            p[1] = 1;  // not stored
+            p[2] = 2;
+            p[3] = 3;
+        }
+    }
+    const auto bytes = baryviz::encode_png16(image, "grey", baryviz::Png16Channels::grey);
+    const baryviz::PngHeader header = baryviz::parse_png_header(bytes, "grey");
+    CHECK(header.color_type == 0);
+    CHECK(header.bit_depth == 16);
+    const ImageRGBA16 back = baryviz::decode_png16(bytes, "grey");
+    for (int y = 0; y < 2; ++y) {
+        for (int x = 0; x < 3; ++x) {
+            CHECK(back.at(x, y)[0] == image.at(x, y)[0]);
+            CHECK(back.at(x, y)[2] == image.at(x, y)[0]);
+            CHECK(back.at(x, y)[3] == 0xFFFF);
+        }
+    }
+}
+
 TEST_CASE("png16: the same pixels always give the same bytes") {
     const ImageRGBA16 image = random_image16(40, 20, 9);
     CHECK(baryviz::encode_png16(image) == baryviz::encode_png16(image));

@@ -48,15 +48,20 @@ ImageRGBA16 read_png16(const std::string& path);
 // Decodes PNG bytes already in memory at 16 bits; `name` is the file name used in error messages.
 ImageRGBA16 decode_png16(const std::vector<std::uint8_t>& bytes, const std::string& name);
 
-// Encodes an image as a 16-bit RGBA PNG (colour type 6, bit depth 16, no interlacing, no
+// What encode_png16 stores: all four channels (colour type 6), or the R channel alone as grey
+// (colour type 0; for an image whose R, G and B are equal, such as a depth image).
+enum class Png16Channels : std::uint8_t { rgba, grey };
+
+// Encodes an image as a 16-bit PNG (bit depth 16, colour type 6 or 0, no interlacing, no
 // ancillary chunks) with libpng. zlib level 6, the default strategy and all five filters with
 // libpng's heuristic are fixed here, so the bytes depend only on the pixels (and on the libpng
 // and zlib versions linked). Throws InputError as encode_png does, and when libpng reports an
 // error (the message is libpng's, on one line).
-std::vector<std::uint8_t> encode_png16(const ImageRGBA16& image, const std::string& name = "image");
+std::vector<std::uint8_t> encode_png16(const ImageRGBA16& image, const std::string& name = "image",
+                                       Png16Channels channels = Png16Channels::rgba);
 
-// Writes encode_png16(image) to `path` atomically, as write_png does.
-void write_png16(const std::string& path, const ImageRGBA16& image);
+// Writes encode_png16(image, path, channels) to `path` atomically, as write_png does.
+void write_png16(const std::string& path, const ImageRGBA16& image, Png16Channels channels = Png16Channels::rgba);
 
 // --- The header -------------------------------------------------------------------------------
 
