@@ -107,6 +107,39 @@ ImageRGBA8 Framebuffer::take_rgba8(int threads) && {
     return image;
 }
 
+ImageRGBA32F Framebuffer::read_rgba32f(int threads) const {
+    ImageRGBA32F image = ImageRGBA32F::uninitialized(width_, height_);
+    parallel_for(threads, height_, [&](long long row) {
+        const int y = static_cast<int>(row);
+        float* out = image.at(0, height_ - 1 - y);  // flip: PNG row 0 is the top
+        if (format_ == ColorFormat::rgba32f) {
+            static_assert(sizeof(glm::vec4) == 4 * sizeof(float));
+            std::memcpy(out, &color32f_[index(0, y)], static_cast<std::size_t>(width_) * sizeof(glm::vec4));
+        } else {
+            const std::uint8_t* in = &color8_[index(0, y) * 4];
+            for (int i = 0; i < width_ * 4; ++i) out[i] = static_cast<float>(in[i]) / 255.0f;
+        }
+    });
+    return image;
+}
+
+ImageRGBA32F Framebuffer::read_depth(int threads) const {
+    ImageRGBA32F image = ImageRGBA32F::uninitialized(width_, height_);
+    parallel_for(threads, height_, [&](long long row) {
+        const int y = static_cast<int>(row);
+        float* out = image.at(0, height_ - 1 - y);
+        const float* in = &depth_[index(0, y)];
+        for (int x = 0; x < width_; ++x, out += 4) {
+            const float d = in[x];
+            out[0] = d;
+            out[1] = d;
+            out[2] = d;
+            out[3] = 1.0f;
+        }
+    });
+    return image;
+}
+
 std::vector<glm::vec4> Framebuffer::read_float() const {
     std::vector<glm::vec4> out(static_cast<std::size_t>(width_) * height_);
     for (int y = 0; y < height_; ++y) {

@@ -1,8 +1,9 @@
 #pragma once
 // Render targets: one colour buffer (RGBA8 or RGBA32F) and a 32-bit float depth buffer.
 //
-// Storage follows OpenGL: row 0 is the BOTTOM row (window y = 0). `read_rgba8` returns the
-// image in PNG layout (row 0 at the top), as glReadPixels followed by a vertical flip would.
+// Storage follows OpenGL: row 0 is the BOTTOM row (window y = 0). `read_rgba8`, `read_rgba32f`
+// and `read_depth` return the image in PNG layout (row 0 at the top), as glReadPixels followed
+// by a vertical flip would.
 //
 // RGBA8 conversion is OpenGL's unsigned-normalized rule (GL 4.6 §2.3.5.2): each channel is
 // clamped to [0, 1], multiplied by 255 and rounded to the nearest integer (NaN becomes 0).
@@ -93,6 +94,14 @@ public:
     // framebuffer is left empty (0 × 0 pixels is not valid: only destroy or assign it).
     ImageRGBA8 take_rgba8(int threads = 0) &&;
     std::vector<glm::vec4> read_float() const;  // PNG layout; raw values of an RGBA32F target
+
+    // The colour buffer as floats, in PNG layout (row 0 at the top): an RGBA32F target's values
+    // exactly as the fragment shaders wrote them (not clamped: NaN, negative and > 1 pass through),
+    // an RGBA8 target's as value / 255. `threads` as for read_rgba8.
+    ImageRGBA32F read_rgba32f(int threads = 0) const;
+    // The depth buffer in PNG layout: depth d as (d, d, d, 1); cleared pixels hold the clear depth
+    // (1 by default), covered ones the window depth in [0, 1] the depth test compared.
+    ImageRGBA32F read_depth(int threads = 0) const;
 
 private:
     std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width_ + x; }
