@@ -1,31 +1,29 @@
 // `baryviz reference regenerate|check [DIR]`: the golden images of reference_images/.
 //
-// Every case is one `baryviz render` command on a built-in shape at 256×256. `regenerate` runs
-// each command (in this process, through the same code path as `baryviz render`), writes
-// DIR/<case>.png and DIR/manifest.tsv: per image the SHA-256 of its RGBA pixels
-// (image/hash.hpp), its size, its file and the exact command that made it. `check` re-runs the
-// command of every manifest line and requires the identical pixels (exit 1 otherwise), and that
-// the manifest lists exactly the cases this program knows (a case added without regenerating,
-// or a stale image, is a failure too).
+// Every case is one `baryviz render` command on a built-in shape at 256×256. `regenerate` renders
+// each command in this process (golden_check.hpp: render's own code, nothing printed), writes
+// DIR/<case>.png and DIR/manifest.tsv, a golden manifest (testing/manifest.hpp) with every case
+// exact, its pixel SHA-256 and its command. `check` is the golden check of that manifest
+// (`baryviz golden check`), where in addition every case must be one of this program's, with its
+// command and exact, and every case of this program must be listed (a case added without
+// regenerating, or a stale image, is a failure too). A manifest with none of this program's
+// cases is someone's own: it is pointed at `baryviz golden check`.
 #include "args.hpp"
 #include "commands.hpp"
+#include "golden_check.hpp"
 
 #include "baryviz/image/hash.hpp"
 #include "baryviz/image/png.hpp"
-#include "baryviz/util/atomic_file.hpp"
+#include "baryviz/testing/manifest.hpp"
 #include "baryviz/util/error.hpp"
 
-#include <cstdio>
+#include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 namespace baryviz::cli {
 
@@ -82,86 +80,31 @@ std::string command_of(const ReferenceCase& c) {
     return std::string("baryviz render ") + c.arguments + " --size " + kSize + " -o " + c.name + ".png";
 }
 
-
-// Runs a manifest command ("baryviz render ... -o NAME.png") in this process, writing the image
-// to `output` instead of NAME.png. Its "wrote" line is swallowed.
-void run_command(const std::string& command, const std::string& output) {
-    std::vector<std::string> words = split_words(command);
-    if (words.size() < 4 || words[0] != "baryviz" || words[1] != "render") {
-        throw InputError("reference: not a 'baryviz render' command: " + command);
-    }
-    bool replaced = false;
-    for (std::size_t i = 2; i + 1 < words.size(); ++i) {
-        if (words[i] == "-o") {
-            words[i + 1] = output;
-            replaced = true;
-        }
-    }
-    if (!replaced) throw InputError("reference: command without -o: " + command);
-    std::vector<char*> argv;
-    for (std::size_t i = 1; i < words.size(); ++i) argv.push_back(words[i].data());
-    argv.push_back(nullptr);
-    std::ostringstream swallowed;
-    std::streambuf* previous = std::cout.rdbuf(swallowed.rdbuf());
-    try {
-        run_render(static_cast<int>(argv.size() - 1), argv.data());
-    } catch (...) {
-        std::cout.rdbuf(previous);
-        throw;
-    }
-    std::cout.rdbuf(previous);
-}
-
-struct ManifestLine {
-    std::string digest, size, file, command;
-};
-
-std::vector<ManifestLine> read_manifest(const std::string& dir) {
-    const std::string path = (fs::path(dir) / kManifest).string();
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot read (run 'baryviz reference regenerate " + dir + "' first)");
-    std::vector<ManifestLine> lines;
-    std::string line;
-    int number = 0;
-    while (std::getline(in, line)) {
-        ++number;
-        if (line.empty() || line[0] == '#') continue;
-        std::vector<std::string> fields;
-        std::istringstream fields_in(line);
-        std::string field;
-        while (std::getline(fields_in, field, '\t')) fields.push_back(field);
-        if (fields.size() != 4) {
-            throw InputError(path + ":" + std::to_string(number) + ": expected 4 tab-separated fields (sha256, size, "
-                             "file, command), got " + std::to_string(fields.size()));
-        }
-        lines.push_back({fields[0], fields[1], fields[2], fields[3]});
-    }
-    return lines;
-}
-
-std::string size_of(const ImageRGBA8& image) { return std::to_string(image.width) + "x" + std::to_string(image.height); }
-
 int regenerate(const std::string& dir) {
     std::error_code error;
     fs::create_directories(dir, error);
     if (error) throw InputError(dir + ": cannot create: " + error.message());
-    std::ostringstream manifest;
-    manifest << "# Golden images of the CPU reference renderer: SHA-256 of the RGBA8 pixels (top row first, as\n"
-                "# baryviz::sha256_hex(ImageRGBA8) computes it), size, file, and the command that made it.\n"
-                "# Regenerate: baryviz reference regenerate " << dir << "\n"
-                "# Check:      baryviz reference check " << dir << "  (and ctest -L vis)\n";
+    testing::Manifest manifest = testing::new_manifest({
+        "Golden images of the CPU reference renderer, a golden manifest (include/baryviz/testing/manifest.hpp):",
+        "sha256 is of the decoded RGBA8 pixels, top row first (baryviz::sha256_hex(ImageRGBA8)); every case is exact.",
+        "Regenerate: baryviz reference regenerate " + dir,
+        "Check:      baryviz reference check " + dir + "  (or baryviz golden check " + dir + "; and ctest -L vis)",
+    });
     std::set<std::string> files;
     for (const ReferenceCase& c : kCases) {
-        const std::string file = std::string(c.name) + ".png";
-        const std::string path = (fs::path(dir) / file).string();
-        const std::string command = command_of(c);
-        run_command(command, path);
-        const ImageRGBA8 image = read_png(path);
-        manifest << sha256_hex(image) << '\t' << size_of(image) << '\t' << file << '\t' << command << '\n';
-        files.insert(file);
+        testing::ManifestCase row;
+        row.name = c.name;
+        row.file = std::string(c.name) + ".png";
+        row.command = command_of(c);
+        const ImageRGBA8 image = render_golden_command(row.command, dir, row.file);
+        const std::string path = (fs::path(dir) / row.file).string();
+        write_png(path, image);
+        row.sha256 = sha256_hex(image);
+        files.insert(row.file);
+        testing::add_case(manifest, std::move(row));
         std::cout << "wrote " << path << "\n";
     }
-    write_file_atomically((fs::path(dir) / kManifest).string(), manifest.str());
+    testing::write_manifest((fs::path(dir) / kManifest).string(), manifest);
     for (const auto& entry : fs::directory_iterator(dir)) {
         const std::string name = entry.path().filename().string();
         if (entry.path().extension() == ".png" && !files.count(name)) {
@@ -172,50 +115,57 @@ int regenerate(const std::string& dir) {
     return 0;
 }
 
-int check(const std::string& dir) {
-    const std::vector<ManifestLine> lines = read_manifest(dir);
-    int failures = 0;
+// The golden check of DIR/manifest.tsv (golden_check.hpp), where every case must be one of
+// kCases with its command, exact; then the cases of this program the manifest lacks.
+int check(const std::string& dir, const std::string& output_dir, int jobs) {
+    const std::string path = (fs::path(dir) / kManifest).string();
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw InputError(path + ": cannot read (run 'baryviz reference regenerate " + dir + "' first)");
+    const testing::Manifest manifest = testing::read_manifest(path);
     std::map<std::string, std::string> known;
-    for (const ReferenceCase& c : kCases) known[std::string(c.name) + ".png"] = command_of(c);
+    for (const ReferenceCase& c : kCases) known[c.name] = command_of(c);
+    const bool ours = std::any_of(manifest.cases.begin(), manifest.cases.end(),
+                                  [&](const testing::ManifestCase& c) { return known.count(c.name) != 0; });
+    if (!ours) {
+        throw InputError(path + ": not this program's reference manifest (none of its cases is one of the reference "
+                                "images): check your own goldens with 'baryviz golden check " + dir + "'");
+    }
+    auto problem = [&](const testing::ManifestCase& c) -> std::string {
+        const auto it = known.find(c.name);
+        if (it == known.end()) return "not one of this program's reference cases (regenerate)";
+        if (c.command != it->second || c.file != c.name + ".png") return "the manifest's command or file is not this program's (regenerate)";
+        if (c.tolerance != "exact") return "the tolerance is '" + c.tolerance + "', but reference images are exact (regenerate)";
+        if (c.sha256 == testing::kNoDigest) return "no sha256 recorded (regenerate)";
+        return {};
+    };
+    GoldenRunOptions options;
+    options.dir = dir;
+    options.output_dir = output_dir;
+    options.jobs = jobs;
+    options.precheck = problem;
+    std::vector<std::size_t> all(manifest.cases.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    const std::vector<CaseOutcome> outcomes = run_golden_cases(manifest, all, options, std::cout);
+    std::size_t failed = 0;
+    bool bad_input = false;
+    for (const CaseOutcome& o : outcomes) {
+        failed += o.failed;
+        bad_input = bad_input || o.bad_input;
+    }
     std::set<std::string> listed;
-    const std::string scratch =
-        (fs::temp_directory_path() / ("baryviz-reference-" + std::to_string(::getpid()) + ".png")).string();
-    for (const ManifestLine& line : lines) {
-        listed.insert(line.file);
-        const auto it = known.find(line.file);
-        if (it == known.end() || it->second != line.command) {
-            std::cout << "FAIL " << line.file << ": not this program's case or command (regenerate)\n";
-            ++failures;
-            continue;
-        }
-        run_command(line.command, scratch);
-        const ImageRGBA8 rendered = read_png(scratch);
-        const std::string digest = sha256_hex(rendered);
-        std::string golden_digest = "(unreadable)";
-        try {
-            golden_digest = sha256_hex(read_png((fs::path(dir) / line.file).string()));
-        } catch (const InputError&) {
-        }
-        const bool ok = digest == line.digest && golden_digest == line.digest && size_of(rendered) == line.size;
-        std::cout << (ok ? "ok   " : "FAIL ") << line.file;
-        if (!ok) {
-            std::cout << ": rendered " << digest << ", manifest " << line.digest << ", golden PNG " << golden_digest
-                      << " (compare with: baryviz compare " << (fs::path(dir) / line.file).string() << " " << scratch
-                      << ")";
-            ++failures;
-        }
-        std::cout << "\n";
+    for (const testing::ManifestCase& c : manifest.cases) listed.insert(c.name);
+    std::size_t missing = 0;
+    for (const ReferenceCase& c : kCases) {
+        if (listed.count(c.name)) continue;
+        std::cout << "FAIL " << c.name << ": a case of this program missing from the manifest (regenerate)\n";
+        ++missing;
     }
-    for (const auto& [file, command] : known) {
-        if (!listed.count(file)) {
-            std::cout << "FAIL " << file << ": a case missing from the manifest (regenerate)\n";
-            ++failures;
-        }
-    }
-    if (failures == 0) std::remove(scratch.c_str());
-    std::cout << (failures ? "reference check failed: " + std::to_string(failures) + " of " : std::string("all "))
-              << lines.size() << " reference images " << (failures ? "differ" : "identical") << "\n";
-    return failures ? 1 : 0;
+    failed += missing;
+    if (failed) std::cout << "if the change of the images is intended: baryviz reference regenerate " << dir << "\n";
+    std::cout << "reference check: " << failed << " of " << manifest.cases.size() + missing << " cases failed";
+    if (missing) std::cout << " (" << manifest.cases.size() << " in the manifest, " << missing << " missing from it)";
+    std::cout << "\n";
+    return bad_input ? 2 : failed ? 1 : 0;
 }
 
 }  // namespace
@@ -223,15 +173,21 @@ int check(const std::string& dir) {
 int run_reference(int argc, char** argv) {
     ArgParser p("reference", "regenerate|check [DIR]",
                 "The golden images of the reference renderer (default DIR: reference_images): 'regenerate' renders "
-                "every case and writes DIR/<case>.png and DIR/manifest.tsv (pixel SHA-256, size, file, command); "
-                "'check' re-renders every manifest command and exits 1 unless every pixel is identical.");
+                "every case and writes DIR/<case>.png and DIR/manifest.tsv, a golden manifest (name, file, tolerance "
+                "exact, pixel SHA-256, command; see 'baryviz golden --help'); 'check' is 'baryviz golden check' on it "
+                "-- re-renders every case and exits 1 unless every pixel is identical -- and also fails for a case of "
+                "this program the manifest lacks, or one it has that this program does not know.");
     p.positional("ACTION", "regenerate or check");
     p.positional("DIR", "the folder of the images and manifest.tsv", false);
+    p.option("--output", "OUT_DIR", "check: where a failure's NAME.actual.png, NAME.expected.png and NAME.diff.png go",
+             "golden-out");
+    p.option("--jobs", "N", "check: cases run at once, 1..256 (the output does not depend on it)", "1");
     if (!p.parse(argc, argv)) return 0;
     const std::string action = *p.positional_value("ACTION");
     const std::string dir = p.positional_value("DIR").value_or("reference_images");
+    const int jobs = static_cast<int>(p.get_int("--jobs", 1, 256));
     if (action == "regenerate") return regenerate(dir);
-    if (action == "check") return check(dir);
+    if (action == "check") return check(dir, p.get("--output"), jobs);
     throw InputError("reference: expected regenerate or check, got '" + action + "'");
 }
 

@@ -1,5 +1,7 @@
 // The golden images of reference_images/: every manifest command is run again with the
 // `baryviz` executable and must give exactly the golden pixels (and their recorded SHA-256).
+// The manifest is read here with its own few lines, not the library's parser, so that the
+// format itself is checked too.
 // Regenerate them with `baryviz reference regenerate reference_images` when a change of the
 // images is intended, and say in the commit which images changed and why.
 #include "baryviz/image/hash.hpp"
@@ -22,15 +24,18 @@ namespace fs = std::filesystem;
 namespace {
 
 struct Line {
-    std::string digest, size, file, command;
+    std::string name, file, tolerance, digest, command;
 };
 
 const fs::path kDir = fs::path(BARYVIZ_SOURCE_DIR) / "reference_images";
 
+// manifest.tsv, a golden manifest (testing/manifest.hpp), read here on its own: '#' comments,
+// a header row naming the tab-separated columns, one row per case.
 std::vector<Line> manifest() {
     std::ifstream in(kDir / "manifest.tsv");
     REQUIRE(in.good());
     std::vector<Line> lines;
+    std::vector<std::string> columns;
     std::string text;
     while (std::getline(in, text)) {
         if (text.empty() || text[0] == '#') continue;
@@ -38,8 +43,13 @@ std::vector<Line> manifest() {
         std::istringstream fields(text);
         std::string field;
         while (std::getline(fields, field, '\t')) f.push_back(field);
-        REQUIRE(f.size() == 4);
-        lines.push_back({f[0], f[1], f[2], f[3]});
+        if (columns.empty()) {
+            columns = f;
+            REQUIRE(columns == std::vector<std::string>{"name", "file", "tolerance", "sha256", "command"});
+            continue;
+        }
+        REQUIRE(f.size() == columns.size());
+        lines.push_back({f[0], f[1], f[2], f[3], f[4]});
     }
     return lines;
 }
@@ -67,10 +77,15 @@ TEST_CASE("reference images: the manifest lists every golden PNG, and each is sm
     CHECK(listed == present);
     for (const Line& l : lines) {
         CAPTURE(l.file);
+        CHECK(l.file == l.name + ".png");
+        CHECK(l.tolerance == "exact");
         // 256×256, plus the colour bar's panel where there is one.
         const bool colorbar = l.command.find("--colorbar") != std::string::npos;
-        CHECK(l.size == (colorbar ? "368x256" : "256x256"));
+        const baryviz::ImageRGBA8 golden = baryviz::read_png((kDir / l.file).string());
+        CHECK(golden.width == (colorbar ? 368 : 256));
+        CHECK(golden.height == 256);
         CHECK(l.command.find(" --size 256x256 ") != std::string::npos);
+        CHECK(l.command.find(" -o " + l.file) != std::string::npos);
     }
 }
 
