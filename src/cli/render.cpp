@@ -1,4 +1,5 @@
-// `baryviz render`: one mesh or shape, one mode, one PNG, with the reference pipeline.
+// `baryviz render`: one mesh or shape, one mode, one image (PNG or PFM, and optionally the depth
+// buffer), with the reference pipeline.
 #include "args.hpp"
 #include "commands.hpp"
 #include "gl_backend.hpp"
@@ -6,16 +7,23 @@
 #include "render_command.hpp"
 #include "scene_options.hpp"
 
+#include "baryviz/image/convert.hpp"
+#include "baryviz/image/pfm.hpp"
 #include "baryviz/image/png.hpp"
 #include "baryviz/pipeline/fixed_point.hpp"
 #include "baryviz/mesh/topology.hpp"
+#include "baryviz/util/atomic_file.hpp"
 #include "baryviz/util/error.hpp"
 #include "baryviz/vis/frame_timer.hpp"
 #include "baryviz/vis/scene.hpp"
 #include "baryviz/vis/view_pose.hpp"
 
+#include <cctype>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <unistd.h>
 
 namespace baryviz::cli {
 
@@ -39,6 +47,94 @@ glm::vec4 parse_color(const std::string& flag, const std::string& text) {
     return glm::vec4(c[0], c[1], c[2], c.size() == 4 ? c[3] : 1.0f);
 }
 
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+// Refuses, before anything is rendered, an output path that cannot be written: a directory, or a
+// file in a directory that does not exist or is not writable.
+void check_output_path(const std::string& flag, const std::string& path) {
+    namespace fs = std::filesystem;
+    std::error_code ignored;
+    if (path.empty()) throw InputError(flag + ": empty file name");
+    if (fs::is_directory(path, ignored)) throw InputError(flag + ": cannot write '" + path + "': is a directory");
+    const fs::path parent = fs::path(path).parent_path();
+    const fs::path dir = parent.empty() ? fs::path(".") : parent;
+    if (!fs::is_directory(dir, ignored)) {
+        throw InputError(flag + ": cannot write '" + path + "': directory '" + dir.string() + "' does not exist");
+    }
+    if (::access(dir.c_str(), W_OK) != 0) {
+        throw InputError(flag + ": cannot write '" + path + "': directory '" + dir.string() + "' is not writable");
+    }
+}
+
+// What `render` writes: -o in --format from a --target, and optionally --depth-out.
+struct RenderOutputs {
+    std::string color_path;
+    bool pfm = false;                             // --format pfm
+    ColorFormat target = ColorFormat::rgba8;      // --target
+    std::optional<std::string> depth_path;        // --depth-out
+    bool depth_pfm = false;                       // .pfm (else .png)
+    // The reference's own route: render_image, 8-bit PNG (or PFM of those bytes), no depth.
+    bool through_render_image() const { return target == ColorFormat::rgba8 && !depth_path; }
+};
+
+RenderOutputs render_outputs(const ArgParser& p) {
+    RenderOutputs o;
+    o.color_path = p.get("-o");
+    if (p.has("--format")) {
+        const std::string format = p.get("--format");
+        if (format != "png" && format != "pfm") throw InputError("--format: expected png or pfm, got '" + format + "'");
+        o.pfm = format == "pfm";
+    } else {
+        o.pfm = lower_extension(o.color_path) == ".pfm";
+    }
+    if (p.has("--target")) {
+        const std::string target = p.get("--target");
+        if (target != "rgba8" && target != "rgba32f") {
+            throw InputError("--target: expected rgba8 or rgba32f, got '" + target + "'");
+        }
+        o.target = target == "rgba32f" ? ColorFormat::rgba32f : ColorFormat::rgba8;
+    } else {
+        o.target = o.pfm ? ColorFormat::rgba32f : ColorFormat::rgba8;
+    }
+    check_output_path("-o", o.color_path);
+    if (p.has("--depth-out")) {
+        o.depth_path = p.get("--depth-out");
+        const std::string ext = lower_extension(*o.depth_path);
+        if (ext != ".pfm" && ext != ".png") {
+            throw InputError("--depth-out: expected a .pfm or .png file name, got '" + *o.depth_path + "'");
+        }
+        o.depth_pfm = ext == ".pfm";
+        check_output_path("--depth-out", *o.depth_path);
+        std::error_code ignored;
+        if (*o.depth_path == o.color_path || std::filesystem::equivalent(*o.depth_path, o.color_path, ignored)) {
+            throw InputError("--depth-out: '" + *o.depth_path + "' is also the -o file");
+        }
+    }
+    if (!o.through_render_image() && p.get("--backend") != "cpu") {
+        throw InputError("--target rgba32f and --depth-out need --backend cpu (the OpenGL backend reads back 8 bits)");
+    }
+    return o;
+}
+
+std::vector<std::uint8_t> encode_float_color(const ImageRGBA32F& image, bool pfm, const std::string& path,
+                                             std::string& what) {
+    if (pfm) {
+        const PfmChannels channels = pfm_channels_for(image);
+        what = std::string("PFM ") + pfm_magic(channels) + ", 32-bit float";
+        return encode_pfm(image, channels, path);
+    }
+    what = "16-bit PNG";
+    return encode_png16(to_rgba16(image), path);
+}
+
+void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+    write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
 }  // namespace
 
 bool orient_outward(Mesh& mesh, int threads) {
@@ -53,6 +149,14 @@ void add_render_options(ArgParser& p) {
     add_mesh_input_options(p);
     p.option("--mode", "MODE", "what to draw:" + mode_list(), "barycentric");
     p.option("-o", "OUT.png", "output image (written to a temporary file, then renamed)");
+    p.option("--format", "png|pfm", "file format of -o; default: pfm for a name ending in .pfm, else png");
+    p.option("--target", "rgba8|rgba32f",
+             "colour target: rgba8 (8 bits a channel, the reference's PNGs) or rgba32f (the fragment shaders' floats, "
+             "unclamped; written as a PFM -- PF when every alpha is 1, else PF4 -- or, with --format png, as a 16-bit "
+             "PNG of the values clamped to [0,1]); default rgba32f with --format pfm, else rgba8");
+    p.option("--depth-out", "FILE.pfm|FILE.png",
+             "also write the depth buffer (window depth in [0,1], 1 where nothing was drawn): .pfm as a grey PFM (Pf, "
+             "the exact floats), .png as a 16-bit grey PNG (depth x 65535, rounded); needs --backend cpu");
     p.option("--size", "WxH", "image size in pixels", "512x512");
     p.option("--camera", "auto|window",
              "auto: fit the bounding sphere in a 45° perspective view down −Z; window: vertex x, y are window "
@@ -130,8 +234,8 @@ vis::Scene render_scene(const ArgParser& p, const vis::RenderMode& mode, const M
 }
 
 int run_render(int argc, char** argv) {
-    ArgParser p("render", "MESH|--shape S [options] -o OUT.png",
-                "Rasterizes a mesh with the bit-reproducible CPU reference pipeline and writes a PNG.");
+    ArgParser p("render", "MESH|--shape S [options] -o OUT.png|OUT.pfm [--depth-out DEPTH.pfm|DEPTH.png]",
+                "Rasterizes a mesh with the bit-reproducible CPU reference pipeline and writes a PNG or a PFM.");
     add_render_options(p);
     if (!p.parse(argc, argv)) return 0;
 
@@ -139,14 +243,65 @@ int run_render(int argc, char** argv) {
     const vis::RenderMode& mode = vis::render_mode_by_name(p.get("--mode"));
     const int threads = static_cast<int>(p.get_int("--threads", 0, 1024));
     const int repeat = static_cast<int>(p.get_int("--repeat", 0, 1000000));  // checked before anything is written
+    const RenderOutputs outputs = render_outputs(p);                          // so are the output paths
     const Mesh mesh = render_mesh(p, threads);
     const vis::MeshGeometry geometry = vis::build_mesh_geometry(mesh, threads);
     const vis::Scene scene = render_scene(p, mode, mesh, geometry);
-    const ImageRGBA8 image = render_image_with_backend(p.get("--backend"), scene, mode);
-    write_png(out, image);
-    std::cout << "wrote " << out << " (" << image.width << "x" << image.height << ", mode " << mode.name;
+    if (scene.colorbar && outputs.target == ColorFormat::rgba32f) {
+        throw InputError("--colorbar needs --target rgba8 (the colour bar is drawn at 8 bits)");
+    }
+    // Every file is encoded before the first is written, so a failure leaves none.
+    int width = 0, height = 0;
+    std::string what;  // the file's kind, for the "wrote" line; empty for the plain 8-bit PNG
+    std::vector<std::uint8_t> color_bytes, depth_bytes;
+    std::string depth_what;
+    if (outputs.through_render_image()) {
+        const ImageRGBA8 image = render_image_with_backend(p.get("--backend"), scene, mode);
+        width = image.width;
+        height = image.height;
+        if (!outputs.pfm) {
+            write_png(out, image);
+        } else {
+            color_bytes = encode_float_color(to_rgba32f(image), true, out, what);
+        }
+    } else {
+        vis::validate_scene(scene, mode);
+        Framebuffer fb = vis::render(scene, mode, outputs.target);
+        if (outputs.depth_path) {
+            const ImageRGBA32F depth = fb.read_depth(scene.state.threads);
+            if (outputs.depth_pfm) {
+                depth_bytes = encode_pfm(depth, PfmChannels::grey, *outputs.depth_path);
+                depth_what = "PFM Pf, 32-bit float";
+            } else {
+                depth_bytes = encode_png16(to_rgba16(depth), *outputs.depth_path, Png16Channels::grey);
+                depth_what = "16-bit grey PNG";
+            }
+        }
+        if (outputs.target == ColorFormat::rgba32f) {
+            const ImageRGBA32F image = fb.read_rgba32f(scene.state.threads);
+            width = image.width;
+            height = image.height;
+            color_bytes = encode_float_color(image, outputs.pfm, out, what);
+        } else {
+            const ImageRGBA8 image = vis::append_scene_colorbar(scene, std::move(fb).take_rgba8(scene.state.threads));
+            width = image.width;
+            height = image.height;
+            if (outputs.pfm) {
+                color_bytes = encode_float_color(to_rgba32f(image), true, out, what);
+            } else {
+                color_bytes = encode_png(image, out);
+            }
+        }
+    }
+    if (!color_bytes.empty()) write_bytes(out, color_bytes);
+    if (outputs.depth_path) write_bytes(*outputs.depth_path, depth_bytes);
+    std::cout << "wrote " << out << " (" << width << "x" << height << ", mode " << mode.name;
     if (scene.data) std::cout << ", " << vis::to_string(scene.data->element) << " data " << scene.data->name;
-    std::cout << ", " << mesh.triangle_count() << " triangles)\n";
+    std::cout << ", " << mesh.triangle_count() << " triangles" << (what.empty() ? "" : "; " + what) << ")\n";
+    if (outputs.depth_path) {
+        std::cout << "wrote depth " << *outputs.depth_path << " (" << scene.width << "x" << scene.height << "; "
+                  << depth_what << ")\n";
+    }
     if (repeat > 0) {
         vis::FrameFunction frame = [&] { return vis::render_image(scene, mode); };
 #ifdef BARYVIZ_HAVE_OPENGL

@@ -234,32 +234,46 @@ const RenderMode& render_mode_by_name(std::string_view name) {
     throw InputError("unknown mode '" + std::string(name) + "' (modes: " + names + ")");
 }
 
-Framebuffer render(const Scene& scene, const RenderMode& mode) {
+Framebuffer render(const Scene& scene, const RenderMode& mode, ColorFormat format) {
     validate_scene(scene, mode);
     PreparedScene p;
     prepare(p, scene);
     validate_scene(p.scene, mode);  // now with the element counts
-    Framebuffer fb(scene.width, scene.height, scene.background, 1.0f, scene.state.threads);
+    Framebuffer fb(scene.width, scene.height, scene.background, 1.0f, scene.state.threads, format);
     mode.draw(p.scene, scene_camera(p.scene), fb);
     return fb;
 }
+
+namespace {
+
+ImageRGBA8 with_colorbar(const Scene& prepared, ImageRGBA8 image) {
+    if (!prepared.colorbar || !prepared.data) return image;
+    const ElementData shown = displayed_data(prepared, *prepared.geometry);
+    const DataColoring coloring = data_coloring(prepared, shown);
+    ColorBar bar;
+    bar.map = coloring.map;
+    bar.range = coloring.range;
+    bar.values = shown.values;
+    bar.title = shown.name;
+    bar.background = prepared.background;
+    return append_colorbar(image, bar);
+}
+
+}  // namespace
 
 ImageRGBA8 render_image(const Scene& scene, const RenderMode& mode) {
     validate_scene(scene, mode);
     PreparedScene p;
     prepare(p, scene);
     Framebuffer fb = render(p.scene, mode);
-    ImageRGBA8 image = std::move(fb).take_rgba8(scene.state.threads);
+    return with_colorbar(p.scene, std::move(fb).take_rgba8(scene.state.threads));
+}
+
+ImageRGBA8 append_scene_colorbar(const Scene& scene, ImageRGBA8 image) {
     if (!scene.colorbar || !scene.data) return image;
-    const ElementData shown = displayed_data(p.scene, *p.scene.geometry);
-    const DataColoring coloring = data_coloring(p.scene, shown);
-    ColorBar bar;
-    bar.map = coloring.map;
-    bar.range = coloring.range;
-    bar.values = shown.values;
-    bar.title = shown.name;
-    bar.background = scene.background;
-    return append_colorbar(image, bar);
+    PreparedScene p;
+    prepare(p, scene);
+    return with_colorbar(p.scene, std::move(image));
 }
 
 }  // namespace baryviz::vis

@@ -168,11 +168,18 @@ struct DataColoring {
 DataColoring data_coloring(const Scene& scene, const ElementData& displayed);
 
 // Clears a framebuffer of the scene's size to its background and draws the mode into it.
-// Validates first (validate_scene).
-Framebuffer render(const Scene& scene, const RenderMode& mode);
+// Validates first (validate_scene). `format` is the colour target's: every mode draws into
+// either; an RGBA32F target keeps the fragment shaders' outputs as they are (render_image's
+// RGBA8 pixels are those values through unorm8_from_float), and its depth buffer is the same.
+Framebuffer render(const Scene& scene, const RenderMode& mode, ColorFormat format = ColorFormat::rgba8);
 
 // render() read back in PNG layout, with the colour bar appended when scene.colorbar is set
 // (colorbar.hpp); the image is then wider than scene.width.
 ImageRGBA8 render_image(const Scene& scene, const RenderMode& mode);
+
+// What render_image does after reading the framebuffer back: `image` (render()'s RGBA8 read-back
+// of this scene) with the colour bar appended when scene.colorbar is set and the scene has data,
+// else `image` unchanged. For callers that need the framebuffer too (its depth).
+ImageRGBA8 append_scene_colorbar(const Scene& scene, ImageRGBA8 image);
 
 }  // namespace baryviz::vis
