@@ -52,6 +52,12 @@ ArgParser parse_golden_command(const std::string& command, const std::string& di
         throw InputError("the command writes '" + p.get("-o") + "' (-o), not the case's file '" + file + "'");
     }
     if (p.get("--backend") != "cpu") throw InputError("the command's --backend is not cpu: goldens are the CPU reference's");
+    // 8-bit goldens only, until the float and 16-bit comparisons (judge) are in.
+    if ((p.has("--format") && p.get("--format") != "png") || (p.has("--target") && p.get("--target") != "rgba8") ||
+        p.has("--depth-out")) {
+        throw InputError("the command asks for a float, 16-bit or depth image (--format, --target, --depth-out): golden "
+                         "checks compare 8-bit PNGs for now");
+    }
     if (p.get_int("--repeat", 0, 1000000) != 0) throw InputError("the command has --repeat (a golden is rendered once)");
     const auto [width, height] = parse_size("--size", p.get("--size"), kMaxFramebufferSide);
     if (static_cast<long long>(width) * height > kMaxGoldenPixels) {

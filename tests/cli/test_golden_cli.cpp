@@ -312,6 +312,8 @@ TEST_CASE("golden cli: malformed manifests and commands are bad input with file:
         {header + "ico\texact\t-\tbaryviz render --shape icosphere:1 --no-such-flag -o ico.png\n", m + ":2: case 'ico': "},
         {header + "ico\texact\t-\tbaryviz render --shape icosphere:1 --backend gl -o ico.png\n", m + ":2: case 'ico': the command's --backend is not cpu"},
         {header + "ico\texact\t-\tbaryviz compare a.png b.png\n", m + ":2: case 'ico': the command is not 'baryviz render ...'"},
+        {header + "ico\texact\t-\tbaryviz render --shape icosphere:1 --target rgba32f -o ico.png\n",
+         m + ":2: case 'ico': the command asks for a float, 16-bit or depth image"},
     };
     for (const Bad& b : bad) {
         CAPTURE(b.text);
