@@ -39,7 +39,9 @@
 //  - THE LEGEND, below the picture (and the crop), on `background`: a swatch, name and pixel
 //    count for each class; then "largest channel difference (<map.unit>)" and one row per
 //    bucket of map.buckets: the unexplained and the explained swatch, the bucket's range and
-//    how many unexplained pixels (white) and explained ones (in the explained hue) it holds.
+//    how many unexplained pixels (white) and explained ones (in the explained hue) it holds
+//    ("-" and a faint range for none; within_threshold pixels are only counted in the class
+//    row).
 //    Ranges are half-open (low, high]: with integer bounds they are written as the levels they
 //    hold ("<=1", "2", "3-4", ..., "129-255"), otherwise with 3 significant digits as
 //    "<=1e-7", "1e-7..1e-6", ..., "0.1..1", ">1" (an infinite upper end).
