@@ -45,7 +45,7 @@ target_compile_definitions(baryviz_tests_testing PRIVATE
 baryviz_add_test_part(examples baryviz_pipeline baryviz_mesh baryviz_image baryviz_testing)
 target_include_directories(baryviz_tests_examples PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 # Tests that run the `baryviz` executable end to end (exit codes, error messages, files written).
-baryviz_add_test_part(cli baryviz_vis)
+baryviz_add_test_part(cli baryviz_vis nlohmann_json::nlohmann_json)
 # Both run the executable (the reference-image check re-runs each manifest command).
 foreach(part vis cli)
   if(TARGET baryviz_tests_${part})

@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
         // Rounding differs by 1 in the bulk (T = 2); where a floor() or a silhouette falls between
         // two float evaluations a pixel may differ by more: allow 4 such pixels per 100 px of
         // width + height (20 at 256x256). P = 0: a moved edge is never forgiven.
-        const baryviz::Tolerance tolerance{2, 0, 4.0, "rounding; floor() steps and silhouettes"};
+        const baryviz::Tolerance tolerance{
+            .threshold = 2, .outliers_per_100px = 4.0, .reason = "rounding; floor() steps and silhouettes"};
         const baryviz::Verdict verdict = baryviz::judge(reference, gpu, tolerance);
         const baryviz::CompareResult& c = verdict.comparison;
 

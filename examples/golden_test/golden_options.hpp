@@ -12,7 +12,8 @@ inline baryviz::testing::GoldenOptions options() {
     o.output_dir = GOLDEN_OUTPUT_DIR;
     // The CPU reference is bit-reproducible, so its golden is compared bit for bit (the default
     // tolerance). An image from a GPU would get a measured one, for example
-    //   o.tolerance = {2, 1, 0.5, "8-bit rounding of the lighting; edges moved by a pixel"};
+    //   o.tolerance = {.threshold = 2, .position_tolerance = 1, .outliers_per_100px = 0.5,
+    //                  .reason = "8-bit rounding of the lighting; edges moved by a pixel"};
     return o;
 }
 

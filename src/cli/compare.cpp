@@ -1,15 +1,21 @@
-// `baryviz compare A.png B.png`: the report of image/compare.hpp, printed for a person and a CI log.
+// `baryviz compare A B`: the verdict of image/verdict.hpp on two images (PNG at 8 or 16 bits, or
+// PFM), printed for a person and a CI log, or as JSON (image/report_json.hpp).
 //
-// Exit status: 0 when every differing pixel is within the threshold or explained by a position
-// deviation within P, 1 otherwise, 2 on bad input (through InputError: unreadable file, sizes
-// that differ, bad flag, unwritable heatmap).
+// Exit status: 0 when the unexplained pixels are within the outlier budget (by default none is
+// allowed), 1 otherwise, 2 on bad input (through InputError: unreadable file, sizes that differ,
+// bad flag, unwritable output image).
 #include "args.hpp"
 #include "commands.hpp"
 
-#include "baryviz/image/compare.hpp"
+#include "baryviz/image/convert.hpp"
+#include "baryviz/image/diff_image.hpp"
+#include "baryviz/image/image_file.hpp"
 #include "baryviz/image/png.hpp"
+#include "baryviz/image/report_json.hpp"
+#include "baryviz/image/verdict.hpp"
 #include "baryviz/util/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -28,28 +34,107 @@ std::string format(const char* pattern, ...) {
     return buffer;
 }
 
-std::string rgba(const std::array<std::uint8_t, 4>& p) { return format("(%d,%d,%d,%d)", p[0], p[1], p[2], p[3]); }
+std::string number(double v) { return format("%g", v); }
 
-std::string size_text(const ImageRGBA8& image) {
-    return std::to_string(image.width) + "x" + std::to_string(image.height);
+std::string pixel_text(const std::array<double, 4>& p) {
+    return format("(%g,%g,%g,%g)", p[0], p[1], p[2], p[3]);
 }
 
-void print_report(std::ostream& out, const CompareResult& r, const CompareOptions& options) {
+std::string size_text(const AnyImage& image) {
+    return std::to_string(image_width(image)) + "x" + std::to_string(image_height(image));
+}
+
+// A histogram bucket's label: "1", "3-4" for integer levels (the bucket (2,4] holds 3 and 4),
+// "(1e-07,1e-06]" for float differences.
+std::string bucket_label(const DifferenceBucket& b, ChannelFormat f) {
+    if (f == ChannelFormat::float32) return format("(%g,%g]", b.low, b.high);
+    const long long low = static_cast<long long>(b.low) + 1, high = static_cast<long long>(b.high);
+    return low == high ? format("%lld", low) : format("%lld-%lld", low, high);
+}
+
+// Parses `--max-diff-pixels N` or `P%` into the tolerance's fixed or area part of the budget.
+void parse_outlier_budget(const std::string& text, Tolerance& tolerance) {
+    if (!text.empty() && text.back() == '%') {
+        const double percent = parse_number("--max-diff-pixels", text.substr(0, text.size() - 1));
+        if (!(percent >= 0.0 && percent <= 100.0)) {
+            throw InputError("--max-diff-pixels: a share must be between 0% and 100%, got '" + text + "'");
+        }
+        tolerance.max_outlier_percent = percent;
+        return;
+    }
+    const long long count = parse_integer("--max-diff-pixels", text);
+    if (count < 0) throw InputError("--max-diff-pixels: expected a count >= 0 or a share like 0.1%, got '" + text + "'");
+    tolerance.max_outlier_pixels = static_cast<std::uint64_t>(count);
+}
+
+// Both images in one channel format: the wider of the two, converted exactly (8-bit to 16-bit
+// as v * 257, integers to float as v / 255 or v / 65535). Each conversion is noted.
+struct Pair {
+    AnyImage a, b;
+    std::vector<std::string> converted;
+};
+
+ImageRGBA16 widen(const ImageRGBA8& image) {
+    ImageRGBA16 out = ImageRGBA16::uninitialized(image.width, image.height);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) out.pixels[i] = static_cast<std::uint16_t>(image.pixels[i] * 257u);
+    return out;
+}
+
+ImageRGBA32F to_float(const AnyImage& image) {
+    if (const auto* f = std::get_if<ImageRGBA32F>(&image)) return *f;
+    if (const auto* i8 = std::get_if<ImageRGBA8>(&image)) return to_rgba32f(*i8);
+    const ImageRGBA16& i16 = std::get<ImageRGBA16>(image);
+    ImageRGBA32F out = ImageRGBA32F::uninitialized(i16.width, i16.height);
+    for (std::size_t i = 0; i < i16.pixels.size(); ++i) out.pixels[i] = static_cast<float>(i16.pixels[i]) / 65535.0f;
+    return out;
+}
+
+Pair in_common_format(AnyImage a, AnyImage b) {
+    Pair pair{std::move(a), std::move(b), {}};
+    if (pair.a.index() == pair.b.index()) return pair;
+    static const char* const kNames[] = {"8-bit", "16-bit", "float"};
+    const std::size_t target = std::max(pair.a.index(), pair.b.index());
+    for (auto [image, label] : {std::pair{&pair.a, "A"}, std::pair{&pair.b, "B"}}) {
+        if (image->index() == target) continue;
+        const std::string from = kNames[image->index()];
+        if (target == 1) {
+            *image = widen(std::get<ImageRGBA8>(*image));
+            pair.converted.push_back(std::string(label) + ": " + from + " widened to 16-bit (v * 257)");
+        } else {
+            *image = to_float(*image);
+            pair.converted.push_back(std::string(label) + ": " + from + " converted to float (v / " +
+                                     (from == "8-bit" ? "255" : "65535") + ")");
+        }
+    }
+    return pair;
+}
+
+void print_report(std::ostream& out, const Verdict& v, const Tolerance& t, const std::vector<std::string>& converted) {
     static const char* const kChannels[4] = {"R", "G", "B", "A"};
+    const CompareResult& r = v.comparison;
+    out << "compared as: " << channel_format_name(r.format) << " channels\n";
+    for (const std::string& line : converted) out << "  " << line << "\n";
     out << "bitwise equal: " << (r.bitwise_equal ? "yes" : "no") << "\n";
-    out << format("pixels differing (any channel > %d): %llu of %llu (%.4f%%)\n", options.threshold,
+    out << format("pixels differing (a channel beyond %s): %llu of %llu (%.4f%%)\n", describe_thresholds(t).c_str(),
                   static_cast<unsigned long long>(r.differing_pixels), static_cast<unsigned long long>(r.pixel_count),
                   100.0 * r.differing_share());
     out << "max abs diff: ";
-    for (int c = 0; c < 4; ++c) out << format(" %s %d", kChannels[c], r.max_abs_difference[c]);
+    for (int c = 0; c < 4; ++c) out << " " << kChannels[c] << " " << number(r.max_abs_difference[c]);
     out << "\nmean abs diff:";
-    for (int c = 0; c < 4; ++c) out << format(" %s %.4f", kChannels[c], r.mean_abs_difference[c]);
-    out << "\nhistogram of per-pixel max channel difference:\n";
-    for (std::size_t i = 0; i < kDifferenceBuckets.size(); ++i) {
-        const auto& bucket = kDifferenceBuckets[i];
-        const std::string range = bucket.low == bucket.high ? std::to_string(bucket.low)
-                                                            : format("%d-%d", bucket.low, bucket.high);
-        out << format("  %7s: %llu\n", range.c_str(), static_cast<unsigned long long>(r.histogram[i]));
+    const bool is_float = r.format == ChannelFormat::float32;
+    for (int c = 0; c < 4; ++c) out << format(is_float ? " %s %.6g" : " %s %.4f", kChannels[c], r.mean_abs_difference[c]);
+    if (is_float) {
+        out << "\nmax relative diff:";
+        for (int c = 0; c < 4; ++c) out << " " << kChannels[c] << " " << number(r.max_relative_difference[c]);
+        out << "\nmax ULP diff:";
+        for (int c = 0; c < 4; ++c) {
+            out << " " << kChannels[c] << " " << static_cast<unsigned long long>(r.max_ulp_difference[c]);
+        }
+    }
+    out << "\nhistogram of per-pixel max channel difference (" << r.map.unit << "):\n";
+    for (std::size_t i = 0; i < r.map.buckets.size(); ++i) {
+        out << format(is_float ? "  %15s: %llu\n" : "  %7s: %llu\n", bucket_label(r.map.buckets[i], r.format).c_str(),
+                      static_cast<unsigned long long>(r.histogram[i]));
     }
     if (std::isinf(r.psnr_rgb_db)) {
         out << "PSNR (RGB): infinite (RGB identical)\n";
@@ -66,57 +151,107 @@ void print_report(std::ostream& out, const CompareResult& r, const CompareOption
     if (!r.first_differing_pixels.empty()) {
         out << format("first %zu differing pixels (x, row from top):\n", r.first_differing_pixels.size());
         for (const DifferingPixel& p : r.first_differing_pixels) {
-            out << format("  (%d, %d): A %s B %s max diff %d%s\n", p.x, p.row, rgba(p.a).c_str(), rgba(p.b).c_str(),
-                          p.max_difference, p.explained_by_position ? " (explained by position)" : "");
+            out << format("  (%d, %d): A %s B %s max diff %s%s\n", p.x, p.row, pixel_text(p.a).c_str(),
+                          pixel_text(p.b).c_str(), number(p.max_difference).c_str(),
+                          p.explained_by_position ? " (explained by position)" : "");
         }
     }
-    out << format("pixels not explained within %d px: %llu of %llu differing\n", options.position_tolerance,
+    out << format("pixels not explained within %d px: %llu of %llu differing\n", t.position_tolerance,
                   static_cast<unsigned long long>(r.unexplained_pixels),
                   static_cast<unsigned long long>(r.differing_pixels));
-    out << "result: " << (r.within_tolerance() ? "within tolerance" : "OUTSIDE tolerance") << "\n";
+    out << "outlier budget: " << describe_budget(t) << ": " << v.allowed << " allowed\n";
+    out << "result: " << (v.within() ? "within tolerance" : "OUTSIDE tolerance") << " ("
+        << r.unexplained_pixels << " unexplained, " << v.allowed << " allowed)\n";
 }
 
 }  // namespace
 
 int run_compare(int argc, char** argv) {
-    ArgParser args("compare", "A.png B.png [--threshold N] [--position-tolerance P] [--heatmap OUT.png]",
-                   "Compares two PNG images of the same size: bitwise, then with a per-channel threshold N (a\n"
-                   "pixel differs when some channel differs by more than N), then with a position tolerance P\n"
-                   "(a differing pixel is explained when each image's pixel matches the other image within a\n"
-                   "(2P+1)x(2P+1) window, as in the Khronos CTS). Coordinates are (x, row from the top).\n"
-                   "Exit status: 0 within tolerance, 1 outside, 2 on an error (unreadable file, sizes differ).");
-    args.positional("A.png", "first image (the reference, say)")
-        .positional("B.png", "second image")
-        .option("--threshold", "N", "largest per-channel difference still counted as equal, 0..255", "0")
-        .option("--position-tolerance", "P",
-                "pixels an edge may move, 0.." + std::to_string(kMaxPositionTolerance), "0")
+    ArgParser args(
+        "compare",
+        "A B [--threshold T] [--relative R] [--ulp N] [--position-tolerance P] [--max-diff-pixels N|P%]\n"
+        "        [--outliers-per-100px R] [--diff OUT.png] [--heatmap OUT.png] [--json]",
+        "Compares two images of the same size -- PNG (8 or 16 bits a channel) or PFM (float) -- in their own\n"
+        "units: bitwise, then with a per-channel threshold T (a pixel differs when some channel differs by more\n"
+        "than T; float images may also allow a relative difference R or N representable floats), then with a\n"
+        "position tolerance P (a differing pixel is explained when each image's pixel matches the other image\n"
+        "within a (2P+1)x(2P+1) window, as in the Khronos CTS). The verdict allows an outlier budget of\n"
+        "unexplained pixels: a count or share of the area (--max-diff-pixels) plus a rate per 100 px of\n"
+        "width + height (--outliers-per-100px). Images of different formats are compared in the wider one\n"
+        "(8-bit widened to 16-bit exactly, integers to float as v/255 or v/65535).\n"
+        "Coordinates are (x, row from the top). Exit status: 0 within tolerance, 1 outside, 2 on an error.");
+    args.positional("A", "first image (the reference, say): .png or .pfm, recognised by its bytes")
+        .positional("B", "second image")
+        .option("--threshold", "T",
+                "largest per-channel difference still counted as equal: levels 0..255 (8-bit), 0..65535 (16-bit), "
+                "or a value (float)",
+                "0")
+        .option("--relative", "R", "float images: a difference up to R * max(|a|, |b|) is equal too", "0")
+        .option("--ulp", "N", "float images: values at most N representable floats apart are equal too", "0")
+        .option("--position-tolerance", "P", "pixels an edge may move, 0.." + std::to_string(kMaxPositionTolerance),
+                "0")
+        .option("--max-diff-pixels", "N|P%", "unexplained pixels allowed: a count, or a share of the area", "0")
+        .option("--outliers-per-100px", "R", "unexplained pixels allowed per 100 px of width + height", "0")
+        .option("--diff", "OUT.png",
+                "write a diff image: A dimmed to grey under the differences, coloured by class and magnitude, "
+                "with a legend")
+        .option("--diff-crop", "S",
+                "with --diff: append the worst 32x32 window magnified S times (1..16; 0: none)", "4")
         .option("--heatmap", "OUT.png",
-                "write the error mask: green equal, yellow explained by position, red different");
+                "write the flat error mask: green equal, yellow explained by position, red different")
+        .flag("--json", "print the report as JSON (schema baryviz.compare/1, see README) instead of text");
     if (!args.parse(argc, argv)) return 0;
 
-    CompareOptions options;
-    options.threshold = static_cast<int>(args.get_int("--threshold", 0, 255));
-    options.position_tolerance = static_cast<int>(args.get_int("--position-tolerance", 0, kMaxPositionTolerance));
-    const std::string path_a = *args.positional_value("A.png");
-    const std::string path_b = *args.positional_value("B.png");
+    Tolerance tolerance;
+    tolerance.threshold = args.get_double("--threshold");
+    tolerance.relative_threshold = args.get_double("--relative");
+    tolerance.ulp_threshold = static_cast<std::uint32_t>(args.get_int("--ulp", 0, 0xffffffffLL));
+    tolerance.position_tolerance = static_cast<int>(args.get_int("--position-tolerance", 0, kMaxPositionTolerance));
+    parse_outlier_budget(args.get("--max-diff-pixels"), tolerance);
+    tolerance.outliers_per_100px = args.get_double("--outliers-per-100px");
+    const std::string path_a = *args.positional_value("A");
+    const std::string path_b = *args.positional_value("B");
 
-    const ImageRGBA8 a = read_png(path_a);
-    const ImageRGBA8 b = read_png(path_b);
-    if (a.width != b.width || a.height != b.height) {
-        throw InputError("compare: sizes differ: '" + path_a + "' is " + size_text(a) + ", '" + path_b + "' is " +
-                         size_text(b));
+    ImageFile file_a = read_image_file(path_a);
+    ImageFile file_b = read_image_file(path_b);
+    if (image_width(file_a.image) != image_width(file_b.image) ||
+        image_height(file_a.image) != image_height(file_b.image)) {
+        throw InputError("compare: sizes differ: '" + path_a + "' is " + size_text(file_a.image) + ", '" + path_b +
+                         "' is " + size_text(file_b.image));
     }
-    const CompareResult result = compare_images(a, b, options);
+    const Pair pair = in_common_format(std::move(file_a.image), std::move(file_b.image));
+    const Verdict verdict = std::visit(
+        [&](const auto& a) -> Verdict {
+            return judge(a, std::get<std::decay_t<decltype(a)>>(pair.b), tolerance);
+        },
+        pair.a);
 
-    std::cout << "A: " << path_a << " (" << size_text(a) << ")\nB: " << path_b << " (" << size_text(b) << ")\n";
-    print_report(std::cout, result, options);
+    // The images are written before the report, so that a report never names a file that is not there.
+    std::vector<std::string> written;
+    if (args.has("--diff")) {
+        const std::string path = args.get("--diff");
+        DiffImageOptions look;
+        look.crop_scale = static_cast<int>(args.get_int("--diff-crop", 0, 16));
+        write_png(path, diff_image(to_rgba8(pair.a), verdict.comparison.map, look));
+        written.push_back("diff image written to " + path);
+    }
     if (args.has("--heatmap")) {
-        const std::string heatmap = args.get("--heatmap");
-        write_png(heatmap, result.error_mask);
-        std::cout << "error mask written to " << heatmap << "\n";
+        const std::string path = args.get("--heatmap");
+        write_png(path, verdict.comparison.error_mask);
+        written.push_back("error mask written to " + path);
+    }
+    if (args.has("--json")) {
+        CompareJsonInputs inputs{{path_a, file_a.info.description()}, {path_b, file_b.info.description()},
+                                 pair.converted};
+        std::cout << compare_json(verdict, tolerance, inputs) << "\n";
+    } else {
+        std::cout << "A: " << path_a << " (" << size_text(pair.a) << ", " << file_a.info.description() << ")\nB: "
+                  << path_b << " (" << size_text(pair.b) << ", " << file_b.info.description() << ")\n";
+        print_report(std::cout, verdict, tolerance, pair.converted);
+        for (const std::string& line : written) std::cout << line << "\n";
     }
     std::cout.flush();
-    return result.within_tolerance() ? 0 : 1;
+    return verdict.within() ? 0 : 1;
 }
 
 }  // namespace baryviz::cli

@@ -55,11 +55,11 @@ void print_row(std::ostream& out, const Row& row) {
         return;
     }
     const CompareResult& c = row.verdict->comparison;
-    const int max_difference = std::max({c.max_abs_difference[0], c.max_abs_difference[1], c.max_abs_difference[2]});
+    const double max_difference = std::max({c.max_abs_difference[0], c.max_abs_difference[1], c.max_abs_difference[2]});
     const std::string psnr = std::isinf(c.psnr_rgb_db) ? "inf" : format("%.1f", c.psnr_rgb_db);
     std::uint64_t any = 0;  // pixels with any difference at all (the histogram counts them)
     for (std::uint64_t n : c.histogram) any += n;
-    std::snprintf(line, sizeof line, "%-19s %7llu %7.3f%% %4d %4d %2d %7llu / %-6llu %6s  %s\n", row.mode.c_str(),
+    std::snprintf(line, sizeof line, "%-19s %7llu %7.3f%% %4g %4g %2d %7llu / %-6llu %6s  %s\n", row.mode.c_str(),
                   static_cast<unsigned long long>(any), 100.0 * static_cast<double>(any) / static_cast<double>(c.pixel_count),
                   max_difference, row.tolerance.threshold, row.tolerance.position_tolerance,
                   static_cast<unsigned long long>(c.unexplained_pixels),
@@ -79,7 +79,7 @@ void print_where(std::ostream& out, const CompareResult& c) {
     }
     for (std::size_t i = 0; i < c.first_differing_pixels.size() && i < 3; ++i) {
         const DifferingPixel& d = c.first_differing_pixels[i];
-        std::snprintf(line, sizeof line, " (%d,%d) reference %d,%d,%d gl %d,%d,%d;", d.x, d.row, d.a[0], d.a[1], d.a[2],
+        std::snprintf(line, sizeof line, " (%d,%d) reference %g,%g,%g gl %g,%g,%g;", d.x, d.row, d.a[0], d.a[1], d.a[2],
                       d.b[0], d.b[1], d.b[2]);
         out << line;
     }

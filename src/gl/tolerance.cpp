@@ -12,7 +12,7 @@ Tolerance default_tolerance(std::string_view mode) {
     for (const vis::RenderMode& m : vis::render_modes()) {
         if (m.name == mode) return m.gpu_tolerance;
     }
-    return {0, 0, 0.0, "no measured tolerance for this mode: exact"};
+    return {.reason = "no measured tolerance for this mode: exact"};
 }
 
 }  // namespace baryviz::gl

@@ -44,14 +44,8 @@ std::string rejected(std::string_view name, const std::string& golden_dir, bool 
         return std::string("GoldenOptions::output_dir is ") + (explicit_path ? "the golden's directory" : "golden_dir") +
                " ('" + golden_dir + "'): the images of a failure would be mixed with the goldens";
     }
-    const Tolerance& t = options.tolerance;
-    if (t.threshold < 0 || t.threshold > 255) return "the tolerance's threshold " + std::to_string(t.threshold) + " is not in 0..255";
-    if (t.position_tolerance < 0 || t.position_tolerance > kMaxPositionTolerance) {
-        return "the tolerance's position tolerance " + std::to_string(t.position_tolerance) + " is not in 0.." +
-               std::to_string(kMaxPositionTolerance);
-    }
-    if (!std::isfinite(t.outliers_per_100px) || t.outliers_per_100px < 0.0) {
-        return "the tolerance's outliers_per_100px is negative or not finite";
+    if (const std::string problem = tolerance_problem(options.tolerance, ChannelFormat::unorm8); !problem.empty()) {
+        return "the tolerance's " + problem;
     }
     const long long w = image.width, h = image.height;
     if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide || w * h > kMaxImagePixels) {

@@ -12,26 +12,25 @@ constexpr std::size_t kListedPixels = 5;
 
 std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
-std::string rgba(const std::array<std::uint8_t, 4>& p) {
-    return std::to_string(p[0]) + "," + std::to_string(p[1]) + "," + std::to_string(p[2]) + "," + std::to_string(p[3]);
-}
-
 std::string number(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%g", value);
     return buffer;
 }
 
+std::string rgba(const std::array<double, 4>& p) {
+    return number(p[0]) + "," + number(p[1]) + "," + number(p[2]) + "," + number(p[3]);
+}
+
 // "D of N pixels differ by more than T=..., U of them ..., A allowed (...)".
 std::string counts(const Verdict& v, const Tolerance& t) {
     const CompareResult& c = v.comparison;
-    const int max_difference = *std::max_element(c.max_abs_difference.begin(), c.max_abs_difference.end());
+    const double max_difference = *std::max_element(c.max_abs_difference.begin(), c.max_abs_difference.end());
     std::string s = std::to_string(c.differing_pixels) + " of " + std::to_string(c.pixel_count) +
-                    " pixels differ by more than T=" + std::to_string(t.threshold) + " (max channel difference " +
-                    std::to_string(max_difference) + "), " + std::to_string(c.unexplained_pixels) +
+                    " pixels differ by more than " + describe_thresholds(t) + " (max channel difference " +
+                    number(max_difference) + "), " + std::to_string(c.unexplained_pixels) +
                     " of them not explained by a position tolerance of P=" + std::to_string(t.position_tolerance) +
-                    " px, " + std::to_string(v.allowed) + " allowed (outlier budget " + number(t.outliers_per_100px) +
-                    " per 100 px of width + height)";
+                    " px, " + std::to_string(v.allowed) + " allowed (outlier budget " + describe_budget(t) + ")";
     if (!t.reason.empty()) s += "; tolerance: " + std::string(t.reason);
     return s;
 }

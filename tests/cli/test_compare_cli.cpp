@@ -1,10 +1,12 @@
 // End-to-end tests of `baryviz compare`: exit codes and the report's key lines.
 #include "baryviz/image/compare.hpp"
+#include "baryviz/image/pfm.hpp"
 #include "baryviz/image/png.hpp"
 
 #include "cli/cli_run.hpp"
 
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <atomic>
@@ -51,7 +53,7 @@ TEST_CASE("compare cli: identical images exit 0 and say so") {
     CAPTURE(run.output);
     CHECK(run.status == 0);
     CHECK(contains(run.output, "bitwise equal: yes"));
-    CHECK(contains(run.output, "pixels differing (any channel > 0): 0 of 20 (0.0000%)"));
+    CHECK(contains(run.output, "pixels differing (a channel beyond T=0): 0 of 20 (0.0000%)"));
     CHECK(contains(run.output, "PSNR (RGB): infinite"));
     CHECK(contains(run.output, "bounding box of differences: none"));
     CHECK(contains(run.output, "result: within tolerance"));
@@ -72,16 +74,17 @@ TEST_CASE("compare cli: one differing pixel exits 1 with the full report in orde
     CHECK(run.status == 1);
     const char* const in_order[] = {
         "bitwise equal: no",
-        "pixels differing (any channel > 0): 1 of 20 (5.0000%)",
+        "pixels differing (a channel beyond T=0): 1 of 20 (5.0000%)",
         "max abs diff:  R 12 G 5 B 0 A 0",
         "mean abs diff: R 0.6000 G 0.2500 B 0.0000 A 0.0000",
-        "histogram of per-pixel max channel difference:",
+        "histogram of per-pixel max channel difference (levels of 255):",
         "     9-16: 1",
         "PSNR (RGB): 43.63 dB",
         "bounding box of differences: x 3..3, rows 1..1 from top (1x1)",
         "(3, 1): A (100,100,100,255) B (112,95,100,255) max diff 12",
         "pixels not explained within 0 px: 1 of 1 differing",
-        "result: OUTSIDE tolerance",
+        "outlier budget: none: 0 allowed",
+        "result: OUTSIDE tolerance (1 unexplained, 0 allowed)",
     };
     std::size_t pos = 0;
     for (const char* line : in_order) {
@@ -94,7 +97,7 @@ TEST_CASE("compare cli: one differing pixel exits 1 with the full report in orde
     const Run loose = run_compare(files + " --threshold 12");
     CAPTURE(loose.output);
     CHECK(loose.status == 0);
-    CHECK(contains(loose.output, "pixels differing (any channel > 12): 0 of 20"));
+    CHECK(contains(loose.output, "pixels differing (a channel beyond T=12): 0 of 20"));
     CHECK(run_compare(files + " --threshold=11").status == 1);
 }
 
@@ -177,4 +180,140 @@ TEST_CASE("compare cli: --help documents every option and exits 0") {
     CHECK(contains(run.output, "--threshold"));
     CHECK(contains(run.output, "--position-tolerance"));
     CHECK(contains(run.output, "--heatmap"));
+}
+
+namespace {
+
+// a: grey; b: the same with one pixel changed by (12, 5, 0, 0), at (3, 1). 20 pixels.
+std::string one_pixel_pair(const ScratchDir& dir) {
+    const ImageRGBA8 a = filled(5, 4, {100, 100, 100, 255});
+    ImageRGBA8 b = a;
+    b.at(3, 1)[0] = 112;
+    b.at(3, 1)[1] = 95;
+    baryviz::write_png(dir.file("a.png"), a);
+    baryviz::write_png(dir.file("b.png"), b);
+    return quote(dir.file("a.png")) + " " + quote(dir.file("b.png"));
+}
+
+}  // namespace
+
+TEST_CASE("compare cli: --max-diff-pixels allows a count or a share of the area") {
+    ScratchDir dir;
+    const std::string files = one_pixel_pair(dir);
+    const Run one = run_compare(files + " --max-diff-pixels 1");
+    CAPTURE(one.output);
+    CHECK(one.status == 0);
+    CHECK(contains(one.output, "outlier budget: 1 pixels: 1 allowed"));
+    CHECK(contains(one.output, "result: within tolerance (1 unexplained, 1 allowed)"));
+    CHECK(run_compare(files + " --max-diff-pixels 0").status == 1);
+    CHECK(run_compare(files + " --max-diff-pixels 5%").status == 0);  // floor(5% of 20) = 1
+    CHECK(run_compare(files + " --max-diff-pixels 4%").status == 1);  // floor(0.8) = 0
+    CHECK(run_compare(files + " --outliers-per-100px 12").status == 0);  // floor(12 * 9 / 100) = 1
+    for (const char* bad : {"abc", "101%", "-1", "%"}) {
+        const Run r = run_compare(files + " --max-diff-pixels " + bad);
+        CAPTURE(bad);
+        CHECK(r.status == 2);
+        CHECK(contains(r.output, "--max-diff-pixels"));
+    }
+}
+
+TEST_CASE("compare cli: --json gives every figure in the documented schema") {
+    ScratchDir dir;
+    const Run run = run_compare(one_pixel_pair(dir) + " --json --max-diff-pixels 3");
+    CAPTURE(run.output);
+    CHECK(run.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(run.output);
+    CHECK(j["schema"] == "baryviz.compare/1");
+    CHECK(j["a"]["file"] == "PNG, 8-bit RGBA");
+    CHECK(j["compared_as"] == "8-bit");
+    CHECK(j["width"] == 5);
+    CHECK(j["pixel_count"] == 20);
+    CHECK(j["bitwise_equal"] == false);
+    CHECK(j["differing_pixels"] == 1);
+    CHECK(j["unexplained_pixels"] == 1);
+    CHECK(j["allowed_outliers"] == 3);
+    CHECK(j["within_tolerance"] == true);
+    CHECK(j["tolerance"]["max_outlier_pixels"] == 3);
+    CHECK(j["max_abs_difference"] == nlohmann::json::array({12, 5, 0, 0}));
+    CHECK(j["histogram"]["unit"] == "levels of 255");
+    CHECK(j["histogram"]["buckets"][4]["low"] == 8);
+    CHECK(j["histogram"]["buckets"][4]["high"] == 16);
+    CHECK(j["histogram"]["buckets"][4]["count"] == 1);
+    CHECK(j["difference_box"]["x_min"] == 3);
+    CHECK(j["difference_box"]["row_min"] == 1);
+    REQUIRE(j["first_differing_pixels"].size() == 1);
+    CHECK(j["first_differing_pixels"][0]["b"] == nlohmann::json::array({112, 95, 100, 255}));
+    CHECK(j["psnr_rgb_db"].get<double>() == doctest::Approx(43.63).epsilon(1e-3));
+
+    // Identical images: an infinite PSNR is null, not a number JSON cannot hold.
+    const Run same = run_compare(quote(dir.file("a.png")) + " " + quote(dir.file("a.png")) + " --json");
+    CHECK(same.status == 0);
+    CHECK(nlohmann::json::parse(same.output)["psnr_rgb_db"].is_null());
+}
+
+TEST_CASE("compare cli: 16-bit PNGs are compared at 16 bits, and an 8-bit one is widened exactly") {
+    ScratchDir dir;
+    baryviz::ImageRGBA16 a(4, 4), b(4, 4);
+    for (auto& v : a.pixels) v = 0x1234;
+    b = a;
+    b.at(2, 2)[1] = 0x1235;  // the same 8-bit value
+    baryviz::write_png16(dir.file("a16.png"), a);
+    baryviz::write_png16(dir.file("b16.png"), b);
+    const std::string files = quote(dir.file("a16.png")) + " " + quote(dir.file("b16.png"));
+    const Run strict = run_compare(files);
+    CAPTURE(strict.output);
+    CHECK(strict.status == 1);
+    CHECK(contains(strict.output, "compared as: 16-bit channels"));
+    CHECK(contains(strict.output, "(2, 2): A (4660,4660,4660,4660) B (4660,4661,4660,4660) max diff 1"));
+    CHECK(run_compare(files + " --threshold 1").status == 0);
+    CHECK(run_compare(files + " --threshold 65536").status == 2);
+
+    baryviz::write_png(dir.file("a8.png"), filled(4, 4, {18, 18, 18, 255}));  // 18 * 257 = 4626
+    const Run mixed = run_compare(quote(dir.file("a8.png")) + " " + quote(dir.file("b16.png")));
+    CAPTURE(mixed.output);
+    CHECK(mixed.status == 1);
+    CHECK(contains(mixed.output, "A: 8-bit widened to 16-bit (v * 257)"));
+    CHECK(contains(mixed.output, "max abs diff:  R 34 G 35 B 34 A 60875"));  // 4660 - 4626; 65535 - 4660
+}
+
+TEST_CASE("compare cli: float images (PFM) with absolute, relative and ULP thresholds") {
+    ScratchDir dir;
+    baryviz::ImageRGBA32F a(3, 2), b(3, 2);
+    for (auto& v : a.pixels) v = 0.5f;
+    b = a;
+    b.at(1, 1)[0] = 0.5f + 1e-4f;
+    baryviz::write_pfm(dir.file("a.pfm"), a, baryviz::PfmChannels::rgba);
+    baryviz::write_pfm(dir.file("b.pfm"), b, baryviz::PfmChannels::rgba);
+    const std::string files = quote(dir.file("a.pfm")) + " " + quote(dir.file("b.pfm"));
+    const Run exact = run_compare(files);
+    CAPTURE(exact.output);
+    CHECK(exact.status == 1);
+    CHECK(contains(exact.output, "compared as: float channels"));
+    CHECK(contains(exact.output, "max ULP diff: R 1678"));  // 1e-4 at 0.5 (2^-24 apart): 1677.7, rounded by float
+    CHECK(contains(exact.output, "(0.0001,0.001]: 1"));
+    CHECK(run_compare(files + " --threshold 0.0002").status == 0);
+    CHECK(run_compare(files + " --threshold 0.00005").status == 1);
+    CHECK(run_compare(files + " --relative 0.001").status == 0);
+    CHECK(run_compare(files + " --ulp 2000").status == 0);
+    CHECK(run_compare(files + " --ulp 1000").status == 1);
+    // Relative and ULP thresholds make no sense on 8-bit levels.
+    const std::string pngs = one_pixel_pair(dir);
+    const Run wrong = run_compare(pngs + " --relative 0.1");
+    CHECK(wrong.status == 2);
+    CHECK(contains(wrong.output, "float images only"));
+}
+
+TEST_CASE("compare cli: --diff writes a readable diff image with a legend, before the report names it") {
+    ScratchDir dir;
+    const Run run = run_compare(one_pixel_pair(dir) + " --diff " + quote(dir.file("diff.png")) + " --diff-crop 0");
+    CAPTURE(run.output);
+    CHECK(run.status == 1);
+    CHECK(contains(run.output, "diff image written to " + dir.file("diff.png")));
+    const ImageRGBA8 diff = baryviz::read_png(dir.file("diff.png"));
+    CHECK(diff.height > 4);  // the legend below the picture
+    const std::uint8_t* wrong = diff.at(3, 1);
+    const std::uint8_t* equal = diff.at(0, 3);
+    CHECK(equal[0] == equal[1]);  // the dimmed reference: grey mixed toward a dark blue-grey background
+    CHECK(equal[0] < 100);
+    CHECK((wrong[0] != equal[0] || wrong[1] != equal[1]));  // coloured
 }

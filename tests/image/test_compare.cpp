@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using baryviz::CompareOptions;
 using baryviz::CompareResult;
@@ -62,7 +63,7 @@ TEST_CASE("compare: identical images") {
     CHECK(r.psnr_rgb_db > 0);
     CHECK_FALSE(r.difference_box.has_value());
     CHECK(r.first_differing_pixels.empty());
-    CHECK(r.max_abs_difference == std::array<int, 4>{0, 0, 0, 0});
+    CHECK(r.max_abs_difference == std::array<double, 4>{0, 0, 0, 0});
     for (auto count : r.histogram) CHECK(count == 0);
     CHECK(r.error_mask.width == 6);
     CHECK(r.error_mask.height == 5);
@@ -82,7 +83,7 @@ TEST_CASE("compare: a single changed pixel") {
     CHECK(r.difference_box->x_max == 3);
     CHECK(r.difference_box->row_min == 1);
     CHECK(r.difference_box->row_max == 1);
-    CHECK(r.max_abs_difference == std::array<int, 4>{12, 5, 0, 0});
+    CHECK(r.max_abs_difference == std::array<double, 4>{12, 5, 0, 0});
     CHECK(r.mean_abs_difference[0] == doctest::Approx(12.0 / 20.0));
     CHECK(r.mean_abs_difference[1] == doctest::Approx(5.0 / 20.0));
     CHECK(r.mean_abs_difference[2] == 0.0);
@@ -100,8 +101,8 @@ TEST_CASE("compare: a single changed pixel") {
     const auto& p = r.first_differing_pixels[0];
     CHECK(p.x == 3);
     CHECK(p.row == 1);
-    CHECK(p.a == Color{100, 100, 100, 255});
-    CHECK(p.b == Color{112, 95, 100, 255});
+    CHECK(p.a == std::array<double, 4>{100, 100, 100, 255});
+    CHECK(p.b == std::array<double, 4>{112, 95, 100, 255});
     CHECK(p.max_difference == 12);
     CHECK_FALSE(p.explained_by_position);
     CHECK(r.unexplained_pixels == 1);
@@ -123,7 +124,7 @@ TEST_CASE("compare: a difference of exactly the threshold passes, one more fails
     CHECK(pass.differing_pixels == 0);
     CHECK(pass.within_tolerance());
     CHECK(count_mask(pass, baryviz::kMaskEqual) == 9);
-    CHECK(pass.max_abs_difference == std::array<int, 4>{3, 0, 0, 3});
+    CHECK(pass.max_abs_difference == std::array<double, 4>{3, 0, 0, 3});
     CHECK(pass.histogram[2] == 2);  // bucket 3..4 counts regardless of the threshold
 
     options.threshold = 2;
@@ -224,25 +225,23 @@ TEST_CASE("compare: the list of differing pixels is capped") {
     CHECK(baryviz::compare_images(a, b, options).first_differing_pixels.size() == 3);
 }
 
-TEST_CASE("compare: histogram buckets") {
-    CHECK(baryviz::difference_bucket(1) == 0);
-    CHECK(baryviz::difference_bucket(2) == 1);
-    CHECK(baryviz::difference_bucket(3) == 2);
-    CHECK(baryviz::difference_bucket(4) == 2);
-    CHECK(baryviz::difference_bucket(5) == 3);
-    CHECK(baryviz::difference_bucket(8) == 3);
-    CHECK(baryviz::difference_bucket(9) == 4);
-    CHECK(baryviz::difference_bucket(16) == 4);
-    CHECK(baryviz::difference_bucket(17) == 5);
-    CHECK(baryviz::difference_bucket(64) == 6);
-    CHECK(baryviz::difference_bucket(65) == 7);
-    CHECK(baryviz::difference_bucket(128) == 7);
-    CHECK(baryviz::difference_bucket(129) == 8);
-    CHECK(baryviz::difference_bucket(255) == 8);
-    for (std::size_t i = 0; i < baryviz::kDifferenceBuckets.size(); ++i) {
-        CHECK(baryviz::difference_bucket(baryviz::kDifferenceBuckets[i].low) == static_cast<int>(i));
-        CHECK(baryviz::difference_bucket(baryviz::kDifferenceBuckets[i].high) == static_cast<int>(i));
-    }
+TEST_CASE("compare: histogram buckets are powers of two of the levels up to 255") {
+    // One pixel per difference 1..255 in the red channel.
+    ImageRGBA8 a(255, 1), b(255, 1);
+    for (int d = 1; d <= 255; ++d) set(b, d - 1, 0, {static_cast<std::uint8_t>(d), 0, 0, 0});
+    const CompareResult r = baryviz::compare_images(a, b);
+    REQUIRE(r.map.buckets.size() == 9);
+    REQUIRE(r.histogram.size() == 9);
+    CHECK(r.map.unit == "levels of 255");
+    const std::array<std::uint64_t, 9> expected = {1, 1, 2, 4, 8, 16, 32, 64, 127};
+    for (std::size_t i = 0; i < expected.size(); ++i) CHECK(r.histogram[i] == expected[i]);
+    CHECK(r.map.buckets[2].low == 2);
+    CHECK(r.map.buckets[2].high == 4);
+    CHECK(r.map.buckets.back().high == 255);
+    CHECK(r.map.magnitude(0, 0) == 1);     // difference 1: bucket 0
+    CHECK(r.map.magnitude(3, 0) == 3);     // difference 4: bucket 2, (2,4]
+    CHECK(r.map.magnitude(4, 0) == 4);     // difference 5: bucket 3, (4,8]
+    CHECK(r.map.magnitude(254, 0) == 9);   // difference 255: the last bucket
 }
 
 TEST_CASE("compare: sizes that differ and bad options throw InputError") {
@@ -255,4 +254,112 @@ TEST_CASE("compare: sizes that differ and bad options throw InputError") {
     options.threshold = 0;
     options.position_tolerance = -1;
     CHECK_THROWS_AS(baryviz::compare_images(a, a, options), baryviz::InputError);
+}
+
+TEST_CASE("compare: the difference map classifies every pixel like the error mask") {
+    ImageRGBA8 a = edge_image(8, 4, 4);
+    ImageRGBA8 b = edge_image(8, 4, 5);  // edge moved: explained by P = 1
+    set(b, 0, 0, {2, 0, 0, 255});         // within T = 2
+    set(b, 1, 3, {200, 0, 0, 255});       // unexplained
+    CompareOptions options;
+    options.threshold = 2;
+    options.position_tolerance = 1;
+    const CompareResult r = baryviz::compare_images(a, b, options);
+    CHECK(r.map.pixel_class(0, 0) == baryviz::PixelClass::within_threshold);
+    CHECK(r.map.pixel_class(2, 0) == baryviz::PixelClass::equal);
+    CHECK(r.map.pixel_class(4, 1) == baryviz::PixelClass::explained_by_position);
+    CHECK(r.map.pixel_class(1, 3) == baryviz::PixelClass::unexplained);
+    CHECK(r.unexplained_pixels == 1);
+    CHECK(r.differing_pixels == 5);  // column 4 of 4 rows, and (1, 3)
+}
+
+TEST_CASE("compare: 16-bit images are compared at 16 bits") {
+    baryviz::ImageRGBA16 a(2, 1), b(2, 1);
+    a.at(0, 0)[0] = 0x1234;
+    b.at(0, 0)[0] = 0x1235;  // the same high byte: identical if reduced to 8 bits
+    a.at(1, 0)[3] = 1000;
+    b.at(1, 0)[3] = 1300;
+    const CompareResult r = baryviz::compare_images(a, b);
+    CHECK(r.format == baryviz::ChannelFormat::unorm16);
+    CHECK_FALSE(r.bitwise_equal);
+    CHECK(r.differing_pixels == 2);
+    CHECK(r.max_abs_difference[0] == 1);
+    CHECK(r.max_abs_difference[3] == 300);
+    CHECK(r.map.buckets.size() == 17);  // (0,1] ... (32768,65535]
+    CHECK(r.map.buckets.back().high == 65535);
+    CHECK(r.histogram[0] == 1);
+    CHECK(r.histogram[9] == 1);  // 300 in (256,512]
+    CHECK(r.first_differing_pixels[0].a[0] == 0x1234);
+    CompareOptions options;
+    options.threshold = 300;
+    CHECK(baryviz::compare_images(a, b, options).within_tolerance());
+    options.threshold = 65536;
+    CHECK_THROWS_AS(baryviz::compare_images(a, b, options), baryviz::InputError);
+    options.threshold = 0;
+    options.relative_threshold = 0.1;  // float images only
+    CHECK_THROWS_WITH_AS(baryviz::compare_images(a, b, options), doctest::Contains("float images only"),
+                         baryviz::InputError);
+}
+
+TEST_CASE("compare: float images, absolute, relative and ULP thresholds") {
+    baryviz::ImageRGBA32F a(4, 1), b(4, 1);
+    a.at(0, 0)[0] = 1.0f;
+    b.at(0, 0)[0] = std::nextafter(std::nextafter(1.0f, 2.0f), 2.0f);  // 2 ULP above
+    a.at(1, 0)[1] = 1000.0f;
+    b.at(1, 0)[1] = 1000.5f;  // relative 0.0004998
+    a.at(2, 0)[2] = 0.0f;
+    b.at(2, 0)[2] = -0.0f;    // equal as values, not bit for bit
+    a.at(3, 0)[0] = 0.25f;
+    b.at(3, 0)[0] = 0.2500001f;
+    const CompareResult exact = baryviz::compare_images(a, b);
+    CHECK(exact.format == baryviz::ChannelFormat::float32);
+    CHECK_FALSE(exact.bitwise_equal);
+    CHECK(exact.differing_pixels == 3);
+    CHECK(exact.map.pixel_class(2, 0) == baryviz::PixelClass::equal);
+    CHECK(exact.max_ulp_difference[0] == 3);  // 0.2500001f is 3 ULP above 0.25 (1.0 + 2 ULP is the other)
+    CHECK(exact.max_abs_difference[1] == doctest::Approx(0.5));
+    CHECK(exact.max_relative_difference[1] == doctest::Approx(0.5 / 1000.5));
+    CHECK(exact.map.unit == "absolute");
+
+    CompareOptions ulp;
+    ulp.ulp_threshold = 4;  // 2 ULP at 1, and 0.2500001f is 3 ULP above 0.25
+    CHECK(baryviz::compare_images(a, b, ulp).differing_pixels == 1);  // only the relative one is left
+    CompareOptions relative;
+    relative.relative_threshold = 1e-3;  // also covers 2 ULP at 1 and 0.25 + 1e-7
+    CHECK(baryviz::compare_images(a, b, relative).within_tolerance());
+    CompareOptions absolute;
+    absolute.threshold = 0.5;
+    CHECK(baryviz::compare_images(a, b, absolute).within_tolerance());
+    absolute.threshold = 0.25;
+    const CompareResult r = baryviz::compare_images(a, b, absolute);
+    CHECK(r.differing_pixels == 1);
+    CHECK(r.first_differing_pixels[0].x == 1);
+    // 0.5 falls in the decade (0.1, 1]; 2 ULP at 1 (2.4e-7) in (1e-7, 1e-6].
+    CHECK(r.map.magnitude(1, 0) == 8);
+    CHECK(r.map.magnitude(0, 0) == 2);
+}
+
+TEST_CASE("compare: float NaN equals NaN, and differs from any number by infinity") {
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    baryviz::ImageRGBA32F a(3, 1), b(3, 1);
+    a.at(0, 0)[0] = nan;
+    b.at(0, 0)[0] = nan;
+    a.at(1, 0)[0] = nan;
+    b.at(1, 0)[0] = 0.5f;
+    a.at(2, 0)[0] = std::numeric_limits<float>::infinity();
+    b.at(2, 0)[0] = std::numeric_limits<float>::infinity();
+    CompareOptions generous;
+    generous.threshold = 1e30;
+    generous.ulp_threshold = 0xffffffffu;
+    const CompareResult r = baryviz::compare_images(a, b, generous);
+    CHECK(r.differing_pixels == 1);
+    CHECK(r.first_differing_pixels[0].x == 1);
+    CHECK(std::isinf(r.max_abs_difference[0]));
+    CHECK(r.psnr_rgb_db == 0.0);
+    CHECK(r.map.magnitude(1, 0) == static_cast<int>(r.map.buckets.size()));
+    CHECK(r.map.pixel_class(0, 0) == baryviz::PixelClass::equal);
+    CHECK(r.map.pixel_class(2, 0) == baryviz::PixelClass::equal);
+    CompareOptions nan_threshold;
+    nan_threshold.threshold = nan;
+    CHECK_THROWS_AS(baryviz::compare_images(a, b, nan_threshold), baryviz::InputError);
 }

@@ -99,7 +99,7 @@ TEST_CASE("differences within the tolerance pass; beyond it they fail") {
     image.at(9, 9)[1] += 100;  // one outlier: floor(2 * (32 + 24) / 100) = 1 allowed
 
     testing::GoldenOptions options = dir.options();
-    options.tolerance = {2, 0, 2.0, "rounding"};
+    options.tolerance = {.threshold = 2, .outliers_per_100px = 2.0, .reason = "rounding"};
     const GoldenResult r = check_golden("scene", image, options);
     CHECK(r.passed);
     CHECK(r.status == GoldenStatus::matched);
@@ -112,7 +112,7 @@ TEST_CASE("differences within the tolerance pass; beyond it they fail") {
     const GoldenResult two = check_golden("scene", image, options);
     CHECK_FALSE(two.passed);
     CHECK(two.status == GoldenStatus::differs);
-    options.tolerance = {1, 0, 0.0, ""};
+    options.tolerance = {.threshold = 1};
     image.at(9, 9)[1] -= 100;
     image.at(10, 9)[1] -= 100;
     CHECK(check_golden("scene", image, options).status == GoldenStatus::differs);  // 2 > T = 1
@@ -122,7 +122,7 @@ TEST_CASE("update mode creates a missing golden, replaces a wrong one, and leave
     ScratchDir dir;
     testing::GoldenOptions update = dir.options();
     update.update = true;
-    update.tolerance = {2, 0, 0.0, ""};
+    update.tolerance = {.threshold = 2};
 
     // Created, in a golden_dir that did not exist yet.
     const GoldenResult created = check_golden("scene", test::gradient(), update);

@@ -77,7 +77,7 @@ TEST_CASE("options and images that cannot be used are rejected with a message") 
     CHECK(contains(problem(test::gradient(), o), "position tolerance -1 is not in 0..64"));
     o = dir.options();
     o.tolerance.outliers_per_100px = std::numeric_limits<double>::quiet_NaN();
-    CHECK(contains(problem(test::gradient(), o), "outliers_per_100px"));
+    CHECK(contains(problem(test::gradient(), o), "outliers per 100 px nan is not a finite number"));
 
     CHECK(contains(problem(ImageRGBA8{}, dir.options()), "the image's size 0x0 is empty or too large"));
     ImageRGBA8 short_buffer = test::gradient();

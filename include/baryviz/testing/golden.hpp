@@ -8,7 +8,7 @@
 //   baryviz::testing::GoldenOptions options;
 //   options.golden_dir = GOLDEN_DIR;  // committed, e.g. "${CMAKE_CURRENT_SOURCE_DIR}/golden"
 //   options.output_dir = OUTPUT_DIR;  // scratch, e.g. "${CMAKE_CURRENT_BINARY_DIR}/golden-out"
-//   options.tolerance = {2, 0, 0.0, "8-bit rounding of the lighting"};  // default: bit for bit
+//   options.tolerance = {.threshold = 2, .reason = "8-bit rounding of the lighting"};  // default: bit for bit
 //   const baryviz::testing::GoldenResult r = baryviz::testing::check_golden("lit-sphere", image, options);
 //   if (!r.passed) fail_the_test(r.message());
 //
