@@ -42,9 +42,22 @@ double real(std::string_view value) {
 
 std::vector<ToleranceKey> tolerance_keys() {
     return {
-        {"threshold", "0..255", [](Tolerance& t, std::string_view v) { t.threshold = static_cast<int>(whole(v, 0, 255)); }},
+        {"threshold", "a number >= 0", [](Tolerance& t, std::string_view v) { t.threshold = real(v); }},
+        {"relative", "a number >= 0", [](Tolerance& t, std::string_view v) { t.relative_threshold = real(v); }},
+        {"ulp", "0..4294967295", [](Tolerance& t, std::string_view v) {
+             t.ulp_threshold = static_cast<std::uint32_t>(whole(v, 0, 0xffffffffLL));
+         }},
         {"position", "0..64", [](Tolerance& t, std::string_view v) {
              t.position_tolerance = static_cast<int>(whole(v, 0, kMaxPositionTolerance));
+         }},
+        {"max-diff-pixels", "a count, or a share like 0.1%", [](Tolerance& t, std::string_view v) {
+             if (!v.empty() && v.back() == '%') {
+                 const double percent = real(v.substr(0, v.size() - 1));
+                 if (percent > 100.0) throw InputError("a share must be at most 100%, got '" + std::string(v) + "'");
+                 t.max_outlier_percent = percent;
+             } else {
+                 t.max_outlier_pixels = static_cast<std::uint64_t>(whole(v, 0, std::numeric_limits<long long>::max()));
+             }
          }},
         {"per-100px", "a number >= 0", [](Tolerance& t, std::string_view v) { t.outliers_per_100px = real(v); }},
     };

@@ -300,7 +300,7 @@ TEST_CASE("golden cli: malformed manifests and commands are bad input with file:
     const Bad bad[] = {
         {"name\tcolour\n", m + ":1: unknown column 'colour'"},
         {header + ok_row + ok_row, m + ":3: the name 'ico' is already a case"},
-        {header + "ico\tthreshold=x\t-\t" + command_of(kTwo[0]) + "\n", m + ":2: tolerance threshold: expected a whole number"},
+        {header + "ico\tthreshold=x\t-\t" + command_of(kTwo[0]) + "\n", m + ":2: tolerance threshold: expected a number >= 0"},
         {header + "ico\tsharp=1\t-\t" + command_of(kTwo[0]) + "\n", m + ":2: unknown tolerance key 'sharp'"},
         {"name\tfile\nico\t../ico.png\n", m + ":2: the file '../ico.png' contains \"..\""},
         {"name\nsub/ico\n", m + ":2: the name 'sub/ico' contains '/'"},

@@ -106,7 +106,7 @@ TEST_CASE("manifest: strict errors name the file and line") {
     CHECK(starts_with(error_of("name\tfile\na\ta.jpg\n"), "m.tsv:2: the file 'a.jpg' does not end in an image extension"));
     CHECK(starts_with(error_of("name\tsha256\na\tABC\n"), "m.tsv:2: sha256 'ABC' is not 64 lower-case"));
     CHECK(starts_with(error_of("name\ttolerance\na\tfuzzy=1\n"), "m.tsv:2: unknown tolerance key 'fuzzy' (known: threshold"));
-    CHECK(starts_with(error_of("name\ttolerance\na\tthreshold=300\n"), "m.tsv:2: tolerance threshold: expected a whole number in 0..255"));
+    CHECK(starts_with(error_of("name\ttolerance\na\tthreshold=-3\n"), "m.tsv:2: tolerance threshold: expected a number >= 0"));
     CHECK(starts_with(error_of("name\ttolerance\na\t\n"), "m.tsv:2: empty tolerance"));
     CHECK(starts_with(error_of("name\n" + std::string(5000, 'a') + "\n"), "m.tsv:2: line longer than 4096 bytes"));
     std::string many = "name\n";
@@ -122,11 +122,18 @@ TEST_CASE("manifest: tolerances") {
     CHECK(exact.threshold == 0);
     CHECK(exact.position_tolerance == 0);
     CHECK(exact.outliers_per_100px == 0.0);
+    const baryviz::Tolerance f = parse_tolerance("threshold=0.001,relative=1e-5,ulp=4,max-diff-pixels=0.5%");
+    CHECK(f.threshold == 0.001);
+    CHECK(f.relative_threshold == 1e-5);
+    CHECK(f.ulp_threshold == 4);
+    CHECK(f.max_outlier_percent == 0.5);
+    CHECK(parse_tolerance("max-diff-pixels=20").max_outlier_pixels == 20);
     const baryviz::Tolerance t = parse_tolerance("threshold=2,position=1,per-100px=2.5");
     CHECK(t.threshold == 2);
     CHECK(t.position_tolerance == 1);
     CHECK(t.outliers_per_100px == 2.5);
-    for (const char* bad : {"threshold=2,threshold=3", "threshold=", "threshold=-1", "threshold=1.5", "position=65",
+    for (const char* bad : {"threshold=2,threshold=3", "threshold=", "threshold=-1", "threshold=1e", "position=65", "ulp=-1", "ulp=1.5",
+                            "relative=x", "max-diff-pixels=101%", "max-diff-pixels=-2", "max-diff-pixels=%",
                             "per-100px=-1", "per-100px=nan", "per-100px=inf", "threshold=2,", ",threshold=2", "threshold"}) {
         CAPTURE(bad);
         CHECK_THROWS_AS(parse_tolerance(bad), InputError);

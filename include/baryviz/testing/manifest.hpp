@@ -23,9 +23,15 @@
 //   tolerance  `exact` (default: every channel of every pixel equal), or a comma-separated list
 //              of KEY=VALUE (kToleranceKeys, each at most once), for baryviz::Tolerance
 //              (image/verdict.hpp):
-//                threshold=N   channel difference still counted as equal (T), 0..255
+//                threshold=X   channel difference still counted as equal (T): levels, 0..255
+//                              for 8-bit and 0..65535 for 16-bit images, a value for float ones
+//                relative=X    float images: |a - b| <= X * max(|a|, |b|) is equal too
+//                ulp=N         float images: values N representable floats apart are equal too
 //                position=N    pixels an edge may move (P), 0..64
+//                max-diff-pixels=N or =P%   unexplained pixels allowed: a count or a share of the area
 //                per-100px=X   unexplained pixels allowed per 100 px of width + height, >= 0
+//              (the budget's parts add up; a threshold out of range for the image's format is
+//              reported when the case is checked)
 //   sha256     the SHA-256 of the golden's decoded pixels (baryviz::sha256_hex of the image,
 //              image/hash.hpp: 64 lower-case hex digits), or `-` when not recorded (default).
 //              A check fails when the golden's pixels no longer have it: a golden edited
