@@ -76,7 +76,8 @@ baryviz_add_part(baryviz_image EXPORT image DIRS image PUBLIC baryviz_util
 baryviz_add_part(baryviz_mesh EXPORT mesh DIRS mesh geometry PUBLIC baryviz_util glm::glm
                  PRIVATE tinyobjloader::tinyobjloader_double)
 baryviz_add_part(baryviz_vis EXPORT vis DIRS vis PUBLIC baryviz_pipeline baryviz_mesh baryviz_image)
-baryviz_add_part(baryviz_testing EXPORT testing DIRS testing PUBLIC baryviz_image)
+baryviz_add_part(baryviz_testing EXPORT testing DIRS testing PUBLIC baryviz_image
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 
 # --- The OpenGL backend: optional -------------------------------------------------------------
 set(BARYVIZ_HAVE_OPENGL OFF)
@@ -116,7 +117,7 @@ if(BARYVIZ_BUILD_CLI OR BARYVIZ_BUILD_TESTS)
   file(GLOB BARYVIZ_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
   add_executable(baryviz ${BARYVIZ_CLI_SOURCES})
   baryviz_target_settings(baryviz)
-  target_link_libraries(baryviz PRIVATE baryviz_vis baryviz_testing)
+  target_link_libraries(baryviz PRIVATE baryviz_vis baryviz_testing nlohmann_json::nlohmann_json)
   if(BARYVIZ_HAVE_OPENGL)
     target_link_libraries(baryviz PRIVATE baryviz_gl)
   endif()

@@ -38,7 +38,7 @@ baryviz_add_test_part(mesh baryviz_mesh)
 baryviz_add_test_part(geometry baryviz_mesh)
 baryviz_add_test_part(vis baryviz_vis)
 # Golden-image checks: each test works in its own directory under the build tree.
-baryviz_add_test_part(testing baryviz_testing)
+baryviz_add_test_part(testing baryviz_testing nlohmann_json::nlohmann_json)
 target_compile_definitions(baryviz_tests_testing PRIVATE
   BARYVIZ_TESTING_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/testing-scratch")
 # The consumer examples' shaders, compiled with the library's own settings (examples/).

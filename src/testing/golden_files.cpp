@@ -1,6 +1,7 @@
 // Writing and removing the files of a golden check (golden_files.hpp).
 #include "golden_files.hpp"
 
+#include "baryviz/image/pfm.hpp"
 #include "baryviz/image/png.hpp"
 #include "baryviz/testing/golden.hpp"
 
@@ -11,25 +12,35 @@
 namespace baryviz::testing::detail {
 namespace fs = std::filesystem;
 
-FailureImagePaths failure_image_paths(const std::string& output_dir, std::string_view name) {
-    const fs::path base = fs::path(output_dir) / std::string(name);
-    return {base.string() + ".actual.png", base.string() + ".expected.png", base.string() + ".diff.png"};
+FailureImagePaths failure_image_paths(const std::string& output_dir, std::string_view name, std::string_view extension) {
+    const std::string base = (fs::path(output_dir) / std::string(name)).string();
+    return {base + ".actual" + std::string(extension), base + ".expected" + std::string(extension), base + ".diff.png"};
 }
 
-std::string write_failure_images(GoldenResult& result, const std::string& output_dir, const ImageRGBA8& actual,
-                                 const ImageRGBA8* expected, const ImageRGBA8* diff) {
-    const FailureImagePaths paths = failure_image_paths(output_dir, result.name);
+void write_image_file(const std::string& path, const ImageRGBA8& image) { write_png(path, image); }
+void write_image_file(const std::string& path, const ImageRGBA16& image) { write_png16(path, image); }
+void write_image_file(const std::string& path, const ImageRGBA32F& image) {
+    write_pfm(path, image, pfm_channels_for(image));
+}
+
+template <class Image>
+std::string write_failure_images(GoldenResult& result, const std::string& output_dir, const Image& actual,
+                                 const Image* expected, const ImageRGBA8* diff) {
+    const FailureImagePaths paths = failure_image_paths(output_dir, result.name, golden_extension(format_of<Image>()));
     std::string problem;
     try {
         fs::create_directories(output_dir);
-        const std::pair<const std::string*, const ImageRGBA8*> images[] = {
-            {&paths.actual, &actual}, {&paths.expected, expected}, {&paths.diff, diff}};
-        for (const auto& [path, image] : images) {
-            if (image == nullptr) continue;
-            write_png(*path, *image);
-            result.written.push_back(*path);
+        write_image_file(paths.actual, actual);
+        result.written.push_back(paths.actual);
+        if (expected) {
+            write_image_file(paths.expected, *expected);
+            result.written.push_back(paths.expected);
         }
-    } catch (const std::exception& e) {  // InputError from write_png, filesystem_error
+        if (diff) {
+            write_png(paths.diff, *diff);
+            result.written.push_back(paths.diff);
+        }
+    } catch (const std::exception& e) {  // InputError from the writers, filesystem_error
         problem = e.what();
     }
     remove_stale_failure_images(result, output_dir);
@@ -37,18 +48,21 @@ std::string write_failure_images(GoldenResult& result, const std::string& output
 }
 
 void remove_stale_failure_images(const GoldenResult& result, const std::string& output_dir) {
-    const FailureImagePaths paths = failure_image_paths(output_dir, result.name);
-    for (const std::string* path : {&paths.actual, &paths.expected, &paths.diff}) {
-        if (std::find(result.written.begin(), result.written.end(), *path) != result.written.end()) continue;
-        std::error_code ignored;
-        fs::remove(*path, ignored);
+    for (std::string_view extension : {".png", ".pfm"}) {
+        const FailureImagePaths paths = failure_image_paths(output_dir, result.name, extension);
+        for (const std::string* path : {&paths.actual, &paths.expected, &paths.diff}) {
+            if (std::find(result.written.begin(), result.written.end(), *path) != result.written.end()) continue;
+            std::error_code ignored;
+            fs::remove(*path, ignored);
+        }
     }
 }
 
-bool write_golden(GoldenResult& result, const std::string& golden_dir, const ImageRGBA8& image) {
+template <class Image>
+bool write_golden(GoldenResult& result, const std::string& golden_dir, const Image& image) {
     try {
         fs::create_directories(golden_dir);
-        write_png(result.golden_path, image);
+        write_image_file(result.golden_path, image);
         result.written.push_back(result.golden_path);
         return true;
     } catch (const std::exception& e) {
@@ -56,5 +70,14 @@ bool write_golden(GoldenResult& result, const std::string& golden_dir, const Ima
         return false;
     }
 }
+
+#define BARYVIZ_GOLDEN_FILES_FOR_(Image)                                                                        \
+    template std::string write_failure_images<Image>(GoldenResult&, const std::string&, const Image&, const Image*, \
+                                                     const ImageRGBA8*);                                        \
+    template bool write_golden<Image>(GoldenResult&, const std::string&, const Image&);
+BARYVIZ_GOLDEN_FILES_FOR_(ImageRGBA8)
+BARYVIZ_GOLDEN_FILES_FOR_(ImageRGBA16)
+BARYVIZ_GOLDEN_FILES_FOR_(ImageRGBA32F)
+#undef BARYVIZ_GOLDEN_FILES_FOR_
 
 }  // namespace baryviz::testing::detail

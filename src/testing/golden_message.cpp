@@ -2,6 +2,7 @@
 #include "baryviz/testing/golden.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 
 namespace baryviz::testing {
@@ -18,8 +19,17 @@ std::string number(double value) {
     return buffer;
 }
 
-std::string rgba(const std::array<double, 4>& p) {
-    return number(p[0]) + "," + number(p[1]) + "," + number(p[2]) + "," + number(p[3]);
+// A channel value: levels as integers; a float image's value as the shortest text that reads back
+// as the same float (so that values a few ULP apart print differently).
+std::string value(double v, ChannelFormat format) {
+    if (format != ChannelFormat::float32) return number(v);
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(v));
+    return ec == std::errc() ? std::string(buffer, end) : number(v);
+}
+
+std::string rgba(const std::array<double, 4>& p, ChannelFormat format) {
+    return value(p[0], format) + "," + value(p[1], format) + "," + value(p[2], format) + "," + value(p[3], format);
 }
 
 // "D of N pixels differ by more than T=..., U of them ..., A allowed (...)".
@@ -42,7 +52,7 @@ std::string first_pixels(const CompareResult& c) {
     for (std::size_t i = 0; i < n; ++i) {
         const DifferingPixel& p = c.first_differing_pixels[i];
         s += std::string(i == 0 ? " " : "; ") + "(" + std::to_string(p.x) + "," + std::to_string(p.row) + ") " +
-             rgba(p.a) + " -> " + rgba(p.b);
+             rgba(p.a, c.format) + " -> " + rgba(p.b, c.format);
         if (p.explained_by_position) s += " (explained by position)";
     }
     return s + ".";
@@ -56,11 +66,20 @@ std::string files(const GoldenResult& r) {
             s += (i == 0 ? "" : i + 1 == r.written.size() ? " and " : ", ") + r.written[i];
         }
         if (r.status == GoldenStatus::differs && r.written.size() == 3) {
-            s += " (diff: red differs, yellow is explained by position, green is equal)";
+            s += " (diff: the golden dimmed, differences coloured by size, unexplained pixels ringed; legend below)";
         }
         s += ".";
     }
     if (!r.problem.empty() && r.status != GoldenStatus::error) s += " Could not write the images: " + r.problem + ".";
+    return s;
+}
+
+// "a 16-bit golden (PNG, 16-bit RGBA)".
+std::string golden_type(const GoldenResult& r) {
+    std::string s = "a";
+    if (r.golden_format) s += std::string(*r.golden_format == ChannelFormat::unorm8 ? "n " : " ") + std::string(channel_format_name(*r.golden_format));
+    s += " golden";
+    if (!r.golden_file.empty()) s += " (" + r.golden_file + ")";
     return s;
 }
 
@@ -79,6 +98,7 @@ std::string_view status_name(GoldenStatus status) {
         case GoldenStatus::updated: return "updated";
         case GoldenStatus::differs: return "differs";
         case GoldenStatus::size_differs: return "size_differs";
+        case GoldenStatus::format_differs: return "format_differs";
         case GoldenStatus::missing: return "missing";
         case GoldenStatus::error: return "error";
     }
@@ -103,6 +123,8 @@ std::string GoldenResult::message() const {
             m += "updated: replaced " + golden_path + ", which ";
             if (verdict) {
                 m += "differed (" + counts(*verdict, tolerance) + ")";
+            } else if (golden_format && *golden_format != format) {
+                m += "was " + golden_type(*this) + " (the image is " + std::string(channel_format_name(format)) + ")";
             } else {
                 m += "was " + size_text(golden_width, golden_height) + " (the image is " + size_text(width, height) + ")";
             }
@@ -113,6 +135,11 @@ std::string GoldenResult::message() const {
         case GoldenStatus::size_differs:
             return m + "has another size: " + golden_path + " is " + size_text(golden_width, golden_height) +
                    ", the image " + size_text(width, height) + "." + files(*this) + update_hint();
+        case GoldenStatus::format_differs:
+            return m + "has another channel type: " + golden_path + " is " + golden_type(*this) + ", the image is " +
+                   std::string(channel_format_name(format)) + ", whose golden is " +
+                   (format == ChannelFormat::float32 ? "a PFM" : format == ChannelFormat::unorm16 ? "a 16-bit PNG" : "an 8-bit PNG") +
+                   "; a golden is compared in the image's own type, never converted." + files(*this) + update_hint();
         case GoldenStatus::missing:
             return m + "is missing: there is no " + golden_path + "." + files(*this) + " To create it, run with " +
                    kUpdateGoldenVariable + "=1 (or copy the actual image there), then commit it.";

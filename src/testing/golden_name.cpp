@@ -34,6 +34,7 @@ std::string golden_name_problem(std::string_view name) {
     if (name.front() == '.') return "starts with '.'";
     if (name.find("..") != std::string_view::npos) return "contains \"..\"";
     if (ends_with(name, ".png") || ends_with(name, ".PNG")) return "ends with \".png\" (give the name without it)";
+    if (ends_with(name, ".pfm") || ends_with(name, ".PFM")) return "ends with \".pfm\" (give the name without it)";
     return {};
 }
 

@@ -72,9 +72,18 @@ TEST_CASE("a wrong image fails, says what differs and where, and leaves the thre
     CHECK(r.written.size() == 3);
     CHECK(same_pixels(read_png(dir.output_file("scene.actual.png")), wrong));
     CHECK(same_pixels(read_png(dir.output_file("scene.expected.png")), golden));
+    // The readable diff (image/diff_image.hpp): the golden greyed, the differences in colour, a
+    // legend below (so taller than the image) and a magnified crop beside it.
     const ImageRGBA8 diff = read_png(dir.output_file("scene.diff.png"));
-    CHECK(pixel(diff, 5, 3) == kMaskDifferent);
-    CHECK(pixel(diff, 0, 0) == kMaskEqual);
+    CHECK(diff.height > golden.height);
+    CHECK(diff.width > golden.width);
+    CHECK(pixel(diff, 5, 3)[0] == 255);  // unexplained: a warm colour
+    CHECK(pixel(diff, 5, 3) != pixel(wrong, 5, 3));
+    // Equal: the golden's luma (77*0 + 150*0 + 29*128) >> 8 = 14 mixed toward the background
+    // (20, 20, 24) with weight 112 of 256.
+    CHECK(pixel(diff, 0, 0) == std::array<std::uint8_t, 4>{17, 17, 19, 255});
+    CHECK(pixel(diff, 3, 1) == std::array<std::uint8_t, 4>{255, 255, 255, 255});  // the ring around (5,3)
+    CHECK(contains(m, "(diff: the golden dimmed, differences coloured by size, unexplained pixels ringed; legend below)"));
     // The golden is untouched, and no temporary file is left anywhere.
     CHECK(same_pixels(read_png(dir.golden_file("scene.png")), golden));
     CHECK(ScratchDir::entries(dir.golden()) == std::vector<std::string>{"scene.png"});
@@ -222,7 +231,7 @@ TEST_CASE("an unreadable golden is a failure with a message, never replaced") {
     CHECK(r.status == GoldenStatus::error);
     const std::string m = r.message();
     INFO(m);
-    CHECK(contains(m, "golden 'scene' could not be checked: '" + dir.golden_file("scene.png") + "' is not a PNG file"));
+    CHECK(contains(m, "golden 'scene' could not be checked: '" + dir.golden_file("scene.png") + "' is not a PNG or PFM file"));
     CHECK(contains(m, "it is a Git LFS pointer: fetch the real file with 'git lfs pull'"));
     CHECK(contains(m, "remove it to create it anew in update mode"));
     CHECK(contains(m, "Wrote " + dir.output_file("scene.actual.png") + "."));
