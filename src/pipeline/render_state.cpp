@@ -8,8 +8,9 @@ void validate_render_state(const RenderState& state, const Framebuffer& fb) {
         throw InputError("sub-pixel bits must be between " + std::to_string(kMinSubpixelBits) + " and " +
                          std::to_string(kMaxSubpixelBits) + ", got " + std::to_string(state.subpixel_bits));
     }
-    if (state.tile_size < 2 || state.tile_size > 1024 || state.tile_size % 2 != 0) {
-        throw InputError("tile size must be an even number from 2 to 1024, got " + std::to_string(state.tile_size));
+    if (state.tile_size < kMinTileSize || state.tile_size > kMaxTileSize || state.tile_size % 2 != 0) {
+        throw InputError("tile size must be an even number from " + std::to_string(kMinTileSize) + " to " +
+                         std::to_string(kMaxTileSize) + ", got " + std::to_string(state.tile_size));
     }
     if (state.viewport.width < 1 || state.viewport.height < 1 || state.viewport.width > kMaxFramebufferSide ||
         state.viewport.height > kMaxFramebufferSide) {

@@ -23,8 +23,15 @@ namespace baryviz {
 // A clip-space plane: a point p is inside when dot(plane, p) >= 0.
 using ClipPlane = glm::dvec4;
 
+// Near, far and the guard band's left, right, bottom and top: six planes, one outcode bit each.
+inline constexpr int kClipPlaneCount = 6;
+// Every plane's outcode bit (bit i: outside plane i), 0x3F.
+inline constexpr unsigned kAllClipPlanes = (1u << kClipPlaneCount) - 1u;
+// Each plane cuts a convex polygon along one line, adding at most one vertex: 3 + 6.
+inline constexpr int kMaxClipPolygonVertices = 3 + kClipPlaneCount;
+
 struct ClipPlanes {
-    std::array<ClipPlane, 6> plane;  // near, far, x >= left, x <= right, y >= bottom, y <= top
+    std::array<ClipPlane, kClipPlaneCount> plane;  // near, far, x >= left, x <= right, y >= bottom, y <= top
 };
 
 // The near/far planes and the guard band of `viewport` at `subpixel_bits`.
@@ -39,17 +46,17 @@ struct ClipVertex {
     std::array<float, N> attributes;
 };
 
-// A convex polygon: a triangle clipped by six planes has at most 9 vertices.
+// A convex polygon: a triangle clipped by the six planes has at most kMaxClipPolygonVertices.
 template <std::size_t N>
 struct ClipPolygon {
-    std::array<ClipVertex<N>, 9> vertex;
+    std::array<ClipVertex<N>, kMaxClipPolygonVertices> vertex;
     int count = 0;
 };
 
 // Clips `polygon` in place against each plane whose bit is set in `planes_to_clip`.
 template <std::size_t N>
 void clip_polygon(ClipPolygon<N>& polygon, const ClipPlanes& planes, unsigned planes_to_clip) {
-    for (int p = 0; p < 6; ++p) {
+    for (int p = 0; p < kClipPlaneCount; ++p) {
         if (!(planes_to_clip & (1u << p)) || polygon.count == 0) continue;
         const ClipPlane& plane = planes.plane[p];
         ClipPolygon<N> out;

@@ -15,6 +15,12 @@ namespace baryviz {
 enum class CullMode : std::uint8_t { none, back, front };
 enum class DepthTest : std::uint8_t { off, less, less_equal, always };
 
+// Tile sizes accepted (RenderState::tile_size, always even): tiles start on even pixels so
+// that no 2×2 quad straddles two tiles, and 2 is one quad. 1024 is a bound on what is
+// accepted, not a limit of the rasterizer (larger tiles would only leave threads idle).
+inline constexpr int kMinTileSize = 2;
+inline constexpr int kMaxTileSize = 1024;
+
 struct Viewport {
     int x = 0, y = 0;           // lower-left corner, in pixels
     int width = 0, height = 0;  // in pixels
@@ -32,8 +38,8 @@ struct RenderState {
     DepthTest depth_test = DepthTest::less;
     bool depth_write = true;
 
-    // Square screen tiles, in pixels; an even number from 2 to 1024. The image does not
-    // depend on it, only the speed does.
+    // Square screen tiles, in pixels; an even number from kMinTileSize to kMaxTileSize. The
+    // image does not depend on it, only the speed does.
     int tile_size = 64;
 
     // Worker threads for the parallel stages; 0 means "as many as OpenMP offers". The image
