@@ -1,0 +1,214 @@
+#pragma once
+// The primitive stage: from shaded vertices to binned, set-up triangles (Mesa llvmpipe's
+// lp_setup; the Khronos CTS reference renderer's primitive assembly and clipping).
+//
+// Does, per triangle, in submission order within a chunk:
+//   * assembly from the index buffer, and the geometry stage when there is one;
+//   * classification against the clip planes (outcodes), once per vertex of the buffer when the
+//     geometry stage passes positions through (project_vertex, also run by the vertex stage);
+//   * trivial rejection, and clipping of what crosses a plane (clipping.hpp), fanned back into
+//     triangles;
+//   * the viewport transform and snapping (fixed_point.hpp), integer edge setup (setup.hpp),
+//     face culling, clipping of the bounds to the grid's scissor rectangle, attribute planes;
+//   * handing each surviving triangle to the binner (bin.hpp).
+// Does NOT:
+//   * run the vertex shader (draw.hpp's vertex stage);
+//   * decide which pixels are covered, interpolate, shade or write (tile_raster.hpp,
+//     fragment_ops.hpp).
+//
+// Limits: snapped positions are 32-bit (|x|, |y| <= kSnappedLimit), which the guard-band
+// planes guarantee for every vertex that reaches setup; a NaN or infinite position makes its
+// whole triangle draw nothing (GL leaves that undefined).
+#include "baryviz/pipeline/bin.hpp"
+#include "baryviz/pipeline/clipping.hpp"
+#include "baryviz/pipeline/fixed_point.hpp"
+#include "baryviz/pipeline/render_state.hpp"
+#include "baryviz/pipeline/setup.hpp"
+#include "baryviz/pipeline/shader.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <span>
+#include <type_traits>
+
+namespace baryviz::detail {
+
+// The smooth block's floats followed by the noperspective block's.
+template <class V>
+std::array<float, attribute_count_v<V>> pack_attributes(const V& v) {
+    std::array<float, attribute_count_v<V>> out{};
+    if constexpr (smooth_count_v<V> > 0) std::memcpy(out.data(), &v.smooth, smooth_count_v<V> * sizeof(float));
+    if constexpr (float_count_v<typename V::NoPerspective> > 0) {
+        std::memcpy(out.data() + smooth_count_v<V>, &v.noperspective,
+                    float_count_v<typename V::NoPerspective> * sizeof(float));
+    }
+    return out;
+}
+
+template <class V>
+struct PrimitiveContext {
+    const RenderState& state;
+    const ClipPlanes& planes;
+    const TileGrid& grid;
+};
+
+// A vertex classified against the clip planes and, when inside all of them, projected and
+// snapped. Done once per vertex of the buffer when there is no geometry stage (a vertex is
+// shared by about six triangles), else once per vertex of each assembled triangle.
+// Only what setup reads is kept (20 bytes: this array is as long as the vertex buffer).
+struct ProjectedVertex {
+    unsigned outcode;  // bits 0-5: outside clip plane i (kAllClipPlanes); kNeedsClipping, kNonFinite
+    float z, inv_w;    // window depth and 1 / w_clip
+    std::int32_t x, y;  // snapped; |x|, |y| <= kSnappedLimit < 2^31 inside the clip planes
+
+    SnappedVertex snapped() const { return {x, y}; }
+};
+static_assert(kSnappedLimit < (std::int64_t{1} << 31));
+
+// Outcode flags above the six plane bits, so that `outcode & kAllClipPlanes` stays the planes.
+// kNeedsClipping: a vertex inside every plane but with w <= 0 (only the clip-space origin): it
+// takes the clipping path, whose setup rejects it.
+inline constexpr unsigned kNeedsClipping = 1u << kClipPlaneCount;
+// kNonFinite: a NaN or infinite position: the triangle draws nothing.
+inline constexpr unsigned kNonFinite = 1u << (kClipPlaneCount + 1);
+static_assert(kNeedsClipping == 1u << 6 && kNonFinite == 1u << 7 && (kAllClipPlanes & (kNeedsClipping | kNonFinite)) == 0);
+
+inline ProjectedVertex project_window_vertex(const WindowVertex& w, int subpixel_bits) {
+    ProjectedVertex p{};
+    p.z = w.z;
+    p.inv_w = w.inv_w;
+    p.x = static_cast<std::int32_t>(snap_to_subpixel(w.x, subpixel_bits));
+    p.y = static_cast<std::int32_t>(snap_to_subpixel(w.y, subpixel_bits));
+    return p;
+}
+
+inline ProjectedVertex project_vertex(const glm::vec4& clip, const ClipPlanes& planes, const RenderState& state) {
+    ProjectedVertex p{};
+    if (!std::isfinite(clip.x) || !std::isfinite(clip.y) || !std::isfinite(clip.z) || !std::isfinite(clip.w)) {
+        p.outcode = kNonFinite;
+        return p;
+    }
+    p.outcode = outcode(planes, glm::dvec4(clip));
+    if (p.outcode != 0) return p;
+    if (!(clip.w > 0.0f)) {
+        p.outcode = kNeedsClipping;
+        return p;
+    }
+    return project_window_vertex(window_from_clip(clip, state.viewport), state.subpixel_bits);
+}
+
+// Bitwise equality (so -0 != +0 and NaN == the same NaN): the projection of equal bits is equal.
+inline bool same_bits(const glm::vec4& a, const glm::vec4& b) { return std::memcmp(&a, &b, sizeof(glm::vec4)) == 0; }
+
+// Setup, culling and binning of one triangle whose vertices are projected and snapped.
+template <class V>
+void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const ProjectedVertex*, 3>& v,
+                   const std::array<std::array<float, attribute_count_v<V>>, 3>& attributes,
+                   const typename V::Flat& flat, std::uint32_t primitive_id, ChunkScratch& out) {
+    const auto edges = setup_triangle({v[0]->snapped(), v[1]->snapped(), v[2]->snapped()}, ctx.state.subpixel_bits);
+    if (!edges) return;  // zero area after snapping
+    // Front faces are counter-clockwise (glFrontFace(GL_CCW)): back culling drops clockwise ones.
+    if (ctx.state.cull == CullMode::back && !edges->counter_clockwise) return;
+    if (ctx.state.cull == CullMode::front && edges->counter_clockwise) return;
+    PixelRect bounds = intersect(edges->bounds, ctx.grid.scissor);
+    if (bounds.empty()) return;
+
+    std::uint32_t index;
+    SetupTriangle<V>& t = store_triangle<V>(out, index);
+    t.edges = *edges;
+    t.edges.bounds = bounds;
+    t.inv_twice_area = 1.0 / static_cast<double>(t.edges.twice_area);
+    for (int i = 0; i < 3; ++i) t.inv_w[i] = v[i]->inv_w;
+    t.z = attribute_plane(v[0]->z, v[1]->z, v[2]->z);
+    for (std::size_t k = 0; k < attribute_count_v<V>; ++k) {
+        t.attributes[k] = attribute_plane(attributes[0][k], attributes[1][k], attributes[2][k]);
+    }
+    t.flat = flat;
+    t.primitive_id = primitive_id;
+
+    bin_triangle(ctx.grid, bounds, index, out.bins);
+}
+
+// Clips one assembled (post-geometry-stage) triangle and hands the pieces to setup.
+// `projected` holds its vertices' classification when the vertex stage computed it already.
+template <class V>
+void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<V, 3>& tri, std::uint32_t primitive_id,
+                    ChunkScratch& out, std::array<const ProjectedVertex*, 3> projected = {}) {
+    constexpr std::size_t N = attribute_count_v<V>;
+    std::array<ProjectedVertex, 3> local;
+    std::array<std::array<float, N>, 3> attributes;
+    for (int i = 0; i < 3; ++i) {
+        if (projected[i] == nullptr) {
+            local[i] = project_vertex(tri[i].position, ctx.planes, ctx.state);
+            projected[i] = &local[i];
+        }
+        if (projected[i]->outcode & kNonFinite) return;  // a NaN or infinite position draws nothing
+        attributes[i] = pack_attributes(tri[i]);
+    }
+    const typename V::Flat& flat = tri[2].flat;  // provoking vertex: the last one
+    const unsigned all = projected[0]->outcode | projected[1]->outcode | projected[2]->outcode;
+    // All three outside one same plane: nothing of the triangle is inside.
+    if (projected[0]->outcode & projected[1]->outcode & projected[2]->outcode & kAllClipPlanes) return;
+    if (all == 0) {
+        setup_and_bin(ctx, projected, attributes, flat, primitive_id, out);
+        return;
+    }
+    ClipPolygon<N> polygon;
+    polygon.count = 3;
+    for (int i = 0; i < 3; ++i) polygon.vertex[i] = {glm::dvec4(tri[i].position), attributes[i]};
+    clip_polygon(polygon, ctx.planes, all & kAllClipPlanes);
+    for (int i = 1; i + 1 < polygon.count; ++i) {  // fan around vertex 0 keeps the winding
+        const std::array<int, 3> k = {0, i, i + 1};
+        std::array<ProjectedVertex, 3> piece;
+        std::array<std::array<float, N>, 3> piece_attributes;
+        bool usable = true;
+        for (int j = 0; j < 3; ++j) {
+            const glm::vec4 clip(polygon.vertex[k[j]].position);
+            if (!(clip.w > 0.0f)) usable = false;  // only a degenerate remnant of clipping at w = 0
+            piece[j] = project_window_vertex(window_from_clip(clip, ctx.state.viewport), ctx.state.subpixel_bits);
+            piece_attributes[j] = polygon.vertex[k[j]].attributes;
+        }
+        if (usable) setup_and_bin(ctx, {&piece[0], &piece[1], &piece[2]}, piece_attributes, flat, primitive_id, out);
+    }
+}
+
+// The primitive stage of one chunk: triangles [begin, end) of the index buffer assembled,
+// through the geometry stage, clipped, set up and binned into `chunk`, in submission order.
+// `shaded` and `projected` are the vertex stage's outputs, one per vertex of the buffer.
+template <class VOut, class GS>
+void process_chunk(const PrimitiveContext<typename GS::Output>& ctx, const GS& geometry_shader,
+                   std::span<const std::uint32_t> indices, const VOut* shaded, const ProjectedVertex* projected,
+                   long long begin, long long end, ChunkScratch& chunk) {
+    using GOut = typename GS::Output;
+    // Without a geometry stage every position is the vertex stage's, already classified.
+    constexpr bool pass_through = std::is_same_v<GS, PassThroughGeometry<VOut>>;
+    begin_chunk(chunk);
+    Emitter<GOut> emitter;
+    for (long long p = begin; p < end; ++p) {
+        const std::uint32_t* const tri_indices = &indices[3 * p];
+        const std::array<VOut, 3> tri = {shaded[tri_indices[0]], shaded[tri_indices[1]], shaded[tri_indices[2]]};
+        if constexpr (pass_through) {
+            clip_and_setup(ctx, tri, static_cast<std::uint32_t>(p), chunk,
+                           {&projected[tri_indices[0]], &projected[tri_indices[1]], &projected[tri_indices[2]]});
+        } else {
+            emitter.reset();
+            geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
+            for (const auto& out : emitter.triangles()) {
+                // An emitted vertex whose position is bit for bit an input's reuses its classification.
+                std::array<const ProjectedVertex*, 3> known{};
+                for (int j = 0; j < 3; ++j) {
+                    for (int i = 0; i < 3; ++i) {
+                        if (same_bits(out[j].position, tri[i].position)) known[j] = &projected[tri_indices[i]];
+                    }
+                }
+                clip_and_setup(ctx, out, static_cast<std::uint32_t>(p), chunk, known);
+            }
+        }
+    }
+    finish_chunk(chunk, ctx.grid);
+}
+
+}  // namespace baryviz::detail

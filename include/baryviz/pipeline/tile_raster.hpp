@@ -1,0 +1,221 @@
+#pragma once
+// The raster stage of one tile: coverage, barycentrics and interpolation, the fragment shader,
+// and the hand-over to the fragment operations (Mesa llvmpipe's lp_rast; the Khronos CTS
+// reference renderer's rasterize and shade steps).
+//
+// Does:
+//   * walks the triangles binned into a tile (bin.hpp) in submission order;
+//   * per triangle, finds the covered 2×2 quads of the tile, rows bottom to top and quads left
+//     to right: small triangles by testing each quad of their bounding box, larger ones by
+//     solving each row's exact span (raster.hpp) -- the same integer test, the same pixels;
+//   * per quad: the early fragment tests of the covered lanes (fragment_ops.hpp) on the
+//     window depth alone, then barycentrics and varyings for the lanes that need them
+//     (interpolation.hpp; helper lanes too when the shader takes derivatives), then the shader
+//     on each covered lane that passed, then the writes of the fragments it kept.
+// Does NOT:
+//   * decide what a test or a write does (fragment_ops.hpp), nor which triangles reach the
+//     tile (primitive.hpp, bin.hpp);
+//   * share anything between tiles: each tile is one task with its own quad, so the tiles of
+//     a batch can run on any threads in any order.
+//
+// Limits: barycentrics are E_i · (1 / 2A) in double and varyings are rounded once to float
+// (interpolation.hpp): within an ulp or two of the exact quotients, the same on every platform.
+// Helper lanes are extrapolated outside the triangle; their depth is clamped to [0, 1] like
+// every sample's.
+#include "baryviz/pipeline/bin.hpp"
+#include "baryviz/pipeline/fragment_ops.hpp"
+#include "baryviz/pipeline/framebuffer.hpp"
+#include "baryviz/pipeline/interpolation.hpp"
+#include "baryviz/pipeline/raster.hpp"
+#include "baryviz/pipeline/render_state.hpp"
+#include "baryviz/pipeline/setup.hpp"
+#include "baryviz/pipeline/shader.hpp"
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <cstring>
+#include <span>
+
+namespace baryviz::detail {
+
+// --- The 2×2 quad ------------------------------------------------------------------------------
+// Lane i of the quad whose lane 0 is pixel (x, y), x and y even, is pixel
+// (x + lane_dx(i), y + lane_dy(i)): 0 = (x, y), 1 = (x+1, y), 2 = (x, y+1), 3 = (x+1, y+1)
+// (shader.hpp, Fragment::quad). A lane mask has bit i for lane i.
+inline constexpr int kQuadLanes = 4;
+constexpr int lane_dx(int lane) { return lane & 1; }
+constexpr int lane_dy(int lane) { return lane >> 1; }
+constexpr unsigned lane_bit(int lane) { return 1u << lane; }
+inline constexpr unsigned kAllLanes = 0xFu;                         // lanes 0-3
+inline constexpr unsigned kLeftColumnLanes = lane_bit(0) | lane_bit(2);   // 0b0101: x
+inline constexpr unsigned kRightColumnLanes = lane_bit(1) | lane_bit(3);  // 0b1010: x + 1
+inline constexpr unsigned kBottomRowLanes = lane_bit(0) | lane_bit(1);    // 0b0011: y
+inline constexpr unsigned kTopRowLanes = lane_bit(2) | lane_bit(3);       // 0b1100: y + 1
+static_assert(kAllLanes == (1u << kQuadLanes) - 1u && kLeftColumnLanes == 5u && kRightColumnLanes == 10u &&
+              kBottomRowLanes == 3u && kTopRowLanes == 12u);
+// The even coordinate of the quad holding pixel coordinate v (also for negative v).
+constexpr int quad_origin(int v) { return v & ~1; }
+
+// A triangle whose tile-clipped bounding box is at most this many pixels on both sides takes
+// the direct path: testing each of its few quads (at most 5 × 5, from an odd start) is cheaper
+// than solving two row spans, with up to three 64-bit divisions each, per row of quads. The
+// value is the one a3c7d18 introduced the path with; either path gives the same pixels.
+inline constexpr int kSmallTriangleMaxSide = 8;
+
+// Window depth at a sample from its screen-space barycentrics, clamped to [0, 1].
+template <class V>
+float sample_depth(const SetupTriangle<V>& t, double lambda1, double lambda2) {
+    return std::clamp(evaluate(t.z, lambda1, lambda2), 0.0f, 1.0f);
+}
+
+// Fills quad[lane], the fragment at pixel (px, py): barycentrics, varyings, built-ins.
+// `early_depth` is the lane's depth when the early tests computed it (`covered` and
+// `have_depth`); otherwise it is not read and the depth is interpolated here.
+template <class V>
+void set_up_fragment(const SetupTriangle<V>& t, int px, int py, int lane, bool covered, bool have_depth,
+                     float early_depth, std::array<Fragment<V>, kQuadLanes>& quad) {
+    constexpr std::size_t ns = smooth_count_v<V>;
+    constexpr std::size_t nn = float_count_v<typename V::NoPerspective>;
+    const SampleBarycentrics b = barycentrics_from_edges(edge_values_at_pixel(t.edges, px, py), t.inv_twice_area, t.inv_w);
+    Fragment<V>& f = quad[lane];
+    if constexpr (ns > 0) {
+        std::array<float, ns> values;
+        interpolate_attributes(t.attributes, b.perspective[1], b.perspective[2], values.data(), 0, ns);
+        std::memcpy(&f.smooth, values.data(), sizeof(values));
+    }
+    if constexpr (nn > 0) {
+        std::array<float, nn> values;
+        interpolate_attributes(t.attributes, b.screen[1], b.screen[2], values.data(), ns, nn);
+        std::memcpy(&f.noperspective, values.data(), sizeof(values));
+    }
+    f.flat = t.flat;
+    f.barycentric = glm::vec3(b.perspective[0], b.perspective[1], b.perspective[2]);
+    f.barycentric_noperspective = glm::vec3(b.screen[0], b.screen[1], b.screen[2]);
+    const float z = (covered && have_depth) ? early_depth : sample_depth(t, b.screen[1], b.screen[2]);
+    f.frag_coord = glm::vec4(static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f, z,
+                             static_cast<float>(b.inv_w));
+    f.front_facing = t.edges.counter_clockwise;
+    f.helper = !covered;
+    f.primitive_id = t.primitive_id;
+    f.lane = lane;
+    f.quad = quad.data();
+}
+
+// Shades the covered lanes (bits of `mask`) of the quad whose lane 0 is pixel (x, y).
+//
+// The early tests come first and need only the window depth, so a quad whose covered lanes
+// all fail them ends before anything is interpolated (an occluded quad costs a few
+// multiplications per lane, not a full interpolation). Nothing is written between those tests
+// and the writes at the end, so testing once is the same as testing just before the write.
+template <class V, class FS>
+void shade_quad(const SetupTriangle<V>& t, int x, int y, unsigned mask, FragmentOps& ops, const FS& fs,
+                std::array<Fragment<V>, kQuadLanes>& quad) {
+    constexpr bool derivatives = fragment_shader_uses_derivatives<FS>();
+    const bool early = ops.early_tests_enabled();
+    // 1. Early fragment tests, on the covered lanes.
+    std::array<float, kQuadLanes> depth{};
+    unsigned passed = mask;
+    if (early) {
+        passed = 0;
+        for (int lane = 0; lane < kQuadLanes; ++lane) {
+            if (!(mask & lane_bit(lane))) continue;
+            const int px = x + lane_dx(lane), py = y + lane_dy(lane);
+            const auto e = edge_values_at_pixel(t.edges, px, py);
+            // The same products as barycentrics_from_edges' screen-space λ_1, λ_2.
+            depth[lane] = sample_depth(t, static_cast<double>(e[1]) * t.inv_twice_area,
+                                       static_cast<double>(e[2]) * t.inv_twice_area);
+            if (ops.early_tests({px, py, depth[lane]})) passed |= lane_bit(lane);
+        }
+        if (passed == 0) return;
+    }
+    // 2. Interpolation: every lane when the shader takes derivatives, else the ones it runs on.
+    for (int lane = 0; lane < kQuadLanes; ++lane) {
+        if (!derivatives && !(passed & lane_bit(lane))) continue;
+        set_up_fragment(t, x + lane_dx(lane), y + lane_dy(lane), lane, (mask & lane_bit(lane)) != 0, early,
+                        depth[lane], quad);
+    }
+    // 3. The shader, and 4. the writes of the fragments it kept.
+    for (int lane = 0; lane < kQuadLanes; ++lane) {
+        if (!(passed & lane_bit(lane))) continue;
+        const Fragment<V>& f = quad[lane];
+        glm::vec4 color(0.0f);
+        if (fs(f, color) == FragmentResult::discard) continue;
+        ops.write({x + lane_dx(lane), y + lane_dy(lane), f.frag_coord.z}, color);
+    }
+}
+
+// Coverage of the quad whose lane 0 is pixel (x, y), restricted to `r`: a lane mask.
+inline unsigned quad_coverage(const TriangleEdges& t, int x, int y, const PixelRect& r) {
+    const std::int64_t px = std::int64_t{x} << t.subpixel_bits, py = std::int64_t{y} << t.subpixel_bits;
+    const std::int64_t one = std::int64_t{1} << t.subpixel_bits;
+    unsigned mask = kAllLanes;
+    for (const EdgeFunction& e : t.edge) {
+        const std::int64_t e0 = e.at(px, py) + e.bias, dx = e.a * one, dy = e.b * one;
+        mask &= (e0 >= 0 ? lane_bit(0) : 0u) | (e0 + dx >= 0 ? lane_bit(1) : 0u) | (e0 + dy >= 0 ? lane_bit(2) : 0u) |
+                (e0 + dx + dy >= 0 ? lane_bit(3) : 0u);
+    }
+    if (x < r.x0) mask &= ~kLeftColumnLanes;
+    if (x + 1 >= r.x1) mask &= ~kRightColumnLanes;
+    if (y < r.y0) mask &= ~kBottomRowLanes;
+    if (y + 1 >= r.y1) mask &= ~kTopRowLanes;
+    return mask;
+}
+
+// Coverage of the quad whose lane 0 is pixel (x, y) from the exact spans of its two rows.
+inline unsigned quad_coverage_from_spans(const Span& lower, const Span& upper, int x) {
+    unsigned mask = 0;
+    if (x >= lower.x0 && x < lower.x1) mask |= lane_bit(0);
+    if (x + 1 >= lower.x0 && x + 1 < lower.x1) mask |= lane_bit(1);
+    if (x >= upper.x0 && x < upper.x1) mask |= lane_bit(2);
+    if (x + 1 >= upper.x0 && x + 1 < upper.x1) mask |= lane_bit(3);
+    return mask;
+}
+
+// Rasterizes one triangle inside one tile: rows bottom to top, quads left to right. Small
+// triangles test each quad of their bounding box directly; larger ones solve each row's span
+// (raster.hpp). Both are the same exact integer test, so they cover the same pixels.
+template <class V, class FS>
+void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, FragmentOps& ops, const FS& fs,
+                       std::array<Fragment<V>, kQuadLanes>& quad) {
+    const PixelRect r = intersect(t.edges.bounds, tile);
+    if (r.empty()) return;
+    if ((r.x1 - r.x0) <= kSmallTriangleMaxSide && (r.y1 - r.y0) <= kSmallTriangleMaxSide) {
+        for (int y = quad_origin(r.y0); y < r.y1; y += 2) {
+            for (int x = quad_origin(r.x0); x < r.x1; x += 2) {
+                const unsigned mask = quad_coverage(t.edges, x, y, r);
+                if (mask != 0) shade_quad(t, x, y, mask, ops, fs, quad);
+            }
+        }
+        return;
+    }
+    constexpr Span kNoSpan{0, 0};
+    for (int y = quad_origin(r.y0); y < r.y1; y += 2) {
+        const Span lower = y >= r.y0 ? row_span(t.edges, y, r.x0, r.x1) : kNoSpan;
+        const Span upper = y + 1 < r.y1 ? row_span(t.edges, y + 1, r.x0, r.x1) : kNoSpan;
+        const bool lower_empty = lower.x0 >= lower.x1, upper_empty = upper.x0 >= upper.x1;
+        if (lower_empty && upper_empty) continue;
+        // The quads spanning the union of the two rows' spans (an empty span takes no part).
+        const int start = quad_origin(std::min(lower_empty ? INT_MAX : lower.x0, upper_empty ? INT_MAX : upper.x0));
+        const int end = std::max(lower_empty ? INT_MIN : lower.x1, upper_empty ? INT_MIN : upper.x1);
+        for (int x = start; x < end; x += 2) {
+            const unsigned mask = quad_coverage_from_spans(lower, upper, x);
+            if (mask != 0) shade_quad(t, x, y, mask, ops, fs, quad);
+        }
+    }
+}
+
+// The raster stage of one tile for one batch: its binned triangles in submission order.
+template <class V, class FS>
+void rasterize_tile(const TileGrid& grid, int tile_index, std::span<const ChunkScratch> batch, Framebuffer& fb,
+                    const RenderState& state, const FS& fragment_shader) {
+    const PixelRect tile = intersect(grid.tile(tile_index), grid.scissor);
+    if (tile.empty()) return;
+    FragmentOps ops(fb, state);
+    std::array<Fragment<V>, kQuadLanes> quad{};
+    for_each_binned_triangle<V>(batch, tile_index, [&](const SetupTriangle<V>& t) {
+        rasterize_in_tile(t, tile, ops, fragment_shader, quad);
+    });
+}
+
+}  // namespace baryviz::detail
