@@ -2,17 +2,41 @@
 //
 // check: every case's actual image -- its command rendered in this process, or ACTUAL_DIR/<file>
 // with --actual (a GPU's output) -- is compared with DIR/<file> under the case's tolerance, and
-// the golden's pixels must still have the manifest's SHA-256. One line per case in manifest
+// the golden's pixels must still have the manifest's SHA-256. A case's file is an 8-bit PNG, a
+// 16-bit PNG (a command with --target rgba32f --format png) or a PFM (--format pfm, or
+// --target rgba32f with -o FILE.pfm); the actual image must have the golden's channel type and is
+// compared in it (testing/golden.hpp), never reduced to 8 bits. One line per case in manifest
 // order, then a summary; exit 0 when every case passed, 1 when one failed, 2 on bad input.
 // update: the same, but where a case fails its actual image becomes the golden and its SHA-256
 // goes into the manifest (rewritten atomically, comments and order kept); the others are left
 // alone.
+//
+// check --json FILE also writes one JSON document (atomically, after the last case; not when the
+// manifest itself is bad input), schema "baryviz.golden-check/1" (a field is never removed or
+// changes meaning within version 1; fields may be added), keys in this order:
+//   schema    "baryviz.golden-check/1"
+//   dir       DIR, as given
+//   manifest  DIR/manifest.tsv
+//   output    OUT_DIR
+//   actual    ACTUAL_DIR, or null when the commands were rendered
+//   shard     {index, count}: the shard checked ({0, 1} when not sharded)
+//   cases     [case]: the checked cases in manifest order, each {name, file, status, passed,
+//             line, sha256_problem, ...the other fields of the case's GoldenResult::json()
+//             (schema "baryviz.golden/1": update, format, golden_path, golden_file,
+//             golden_format, width, height, golden_width, golden_height, written, problem,
+//             message, comparison)}; status is "error" and comparison null for a case that could
+//             not be checked (golden_check.hpp, CaseOutcome::json)
+//   failed    how many cases failed (the summary's F)
+//   checked   how many cases this run checked (the summary's N)
 #include "args.hpp"
 #include "commands.hpp"
 #include "golden_check.hpp"
 
 #include "baryviz/testing/manifest.hpp"
+#include "baryviz/util/atomic_file.hpp"
 #include "baryviz/util/error.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cstdlib>
@@ -89,20 +113,28 @@ int run_golden(int argc, char** argv) {
     ArgParser p("golden", "check|update DIR [options]",
                 std::string("Checks or updates the golden images that DIR/") + testing::kManifestFileName +
                     " lists. The manifest is tab-separated, '#' lines are comments, the first other line names the "
-                    "columns: name, file (relative to DIR; default NAME.png), tolerance ('exact' or a comma list of "
-                    "threshold=N, position=N, per-100px=X), sha256 (of the golden's decoded pixels, '-' when not "
-                    "recorded), command (a 'baryviz render ... -o FILE' command, paths relative to DIR). 'check' "
-                    "renders each case's command in this process (or reads ACTUAL_DIR/FILE with --actual), compares it "
-                    "with DIR/FILE under the case's tolerance and checks the golden's SHA-256: one line per case, in "
-                    "manifest order, then a summary; exit 0 when all pass, 1 when one fails (its actual, expected and "
-                    "diff images go to OUT_DIR), 2 on bad input. 'update' writes the actual image and its SHA-256 "
-                    "only where a case fails, and rewrites the manifest keeping its comments and order.");
+                    "columns: name, file (relative to DIR; default NAME.png; an 8-bit or 16-bit .png, or a .pfm), "
+                    "tolerance ('exact' or a comma list of threshold=X, relative=X, ulp=N, position=N, "
+                    "max-diff-pixels=N or P%, per-100px=X), sha256 (of the golden's decoded pixels, '-' when not "
+                    "recorded), command (a 'baryviz render ... -o FILE' command, paths relative to DIR; --format pfm "
+                    "for a float golden, --target rgba32f --format png for a 16-bit one). 'check' renders each case's "
+                    "command in this process (or reads ACTUAL_DIR/FILE with --actual), compares it with DIR/FILE in "
+                    "the golden's own channel type under the case's tolerance and checks the golden's SHA-256: one "
+                    "line per case, in manifest order, then a summary; exit 0 when all pass, 1 when one fails (its "
+                    "actual and expected images, in the golden's format, and an 8-bit diff picture go to OUT_DIR), 2 "
+                    "on bad input. 'update' writes the actual image and its SHA-256 only where a case fails, and "
+                    "rewrites the manifest keeping its comments and order.");
     p.positional("ACTION", "check or update");
     p.positional("DIR", "the folder of the goldens and their manifest.tsv");
     p.option("--actual", "ACTUAL_DIR", "take each case's actual image from ACTUAL_DIR/FILE (e.g. your GPU's output) "
                                        "instead of rendering its command");
-    p.option("--output", "OUT_DIR", "where a failure's NAME.actual.png, NAME.expected.png and NAME.diff.png go",
+    p.option("--output", "OUT_DIR", "where a failure's NAME.actual.EXT, NAME.expected.EXT (EXT: the golden's, png or "
+                                    "pfm) and NAME.diff.png go",
              "golden-out");
+    p.option("--json", "FILE", "check only: also write the results as one JSON document to FILE (schema "
+                               "baryviz.golden-check/1: schema, dir, manifest, output, actual, shard {index, count}, "
+                               "cases [{name, file, status, passed, line, sha256_problem, ... the fields of "
+                               "baryviz.golden/1, comparison: baryviz.compare/1 or null}], failed, checked)");
     p.option("--shard", "K/N", "only the cases i (0-based, manifest order) with i mod N = K, 0 <= K < N; default: "
                                "TEST_SHARD_INDEX/TEST_TOTAL_SHARDS from the environment when set (TEST_SHARD_STATUS_FILE "
                                "is touched), else all");
@@ -122,6 +154,10 @@ int run_golden(int argc, char** argv) {
     options.jobs = jobs;
     options.update = update;
     if (p.has("--actual")) options.actual_dir = p.get("--actual");
+    const std::optional<std::string> json_path = p.has("--json") ? std::optional<std::string>(p.get("--json")) : std::nullopt;
+    if (json_path && update) throw InputError("--json is for 'golden check', not 'golden update'");
+    if (json_path && json_path->empty()) throw InputError("--json: empty file name");
+    options.json = json_path.has_value();
     if (same_directory(options.output_dir, dir)) {
         throw InputError("--output " + options.output_dir + " is DIR: the images of a failure would be mixed with the goldens");
     }
@@ -178,6 +214,21 @@ int run_golden(int argc, char** argv) {
                       << (options.actual_dir ? " --actual " + *options.actual_dir : std::string()) << "\n";
         }
         std::cout << "golden check: " << failed << " of " << selected.size() << " cases failed" << shard_text << "\n";
+        if (json_path) {
+            using Json = nlohmann::ordered_json;
+            Json j;
+            j["schema"] = "baryviz.golden-check/1";
+            j["dir"] = dir;
+            j["manifest"] = manifest_path;
+            j["output"] = options.output_dir;
+            j["actual"] = options.actual_dir ? Json(*options.actual_dir) : Json(nullptr);
+            j["shard"] = {{"index", shard.index}, {"count", shard.count}};
+            j["cases"] = Json::array();
+            for (const CaseOutcome& outcome : outcomes) j["cases"].push_back(Json::parse(outcome.json));
+            j["failed"] = failed;
+            j["checked"] = selected.size();
+            write_file_atomically(*json_path, j.dump(2, ' ', false, Json::error_handler_t::replace) + "\n");
+        }
     }
     return bad_input ? 2 : failed ? 1 : 0;
 }

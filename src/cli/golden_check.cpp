@@ -5,6 +5,8 @@
 #include "render_command.hpp"
 
 #include "baryviz/image/hash.hpp"
+#include "baryviz/image/image_file.hpp"
+#include "baryviz/image/pfm.hpp"
 #include "baryviz/image/png.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/testing/golden.hpp"
@@ -12,8 +14,11 @@
 #include "baryviz/vis/mesh_geometry.hpp"
 #include "baryviz/vis/scene.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <condition_variable>
 #include <cstdio>
 #include <exception>
@@ -52,11 +57,16 @@ ArgParser parse_golden_command(const std::string& command, const std::string& di
         throw InputError("the command writes '" + p.get("-o") + "' (-o), not the case's file '" + file + "'");
     }
     if (p.get("--backend") != "cpu") throw InputError("the command's --backend is not cpu: goldens are the CPU reference's");
-    // 8-bit goldens only, until the float and 16-bit comparisons (judge) are in.
-    if ((p.has("--format") && p.get("--format") != "png") || (p.has("--target") && p.get("--target") != "rgba8") ||
-        p.has("--depth-out")) {
-        throw InputError("the command asks for a float, 16-bit or depth image (--format, --target, --depth-out): golden "
-                         "checks compare 8-bit PNGs for now");
+    if (p.has("--depth-out")) {
+        throw InputError("the command has --depth-out: a case's golden is one image (make the depth image a case of "
+                         "its own with --mode depth)");
+    }
+    // The file holds what render writes: a PFM (--format pfm) must be a .pfm, a PNG a .png.
+    const RenderColorOutput color = render_color_output(p);
+    const bool pfm_file = file.size() >= 4 && file.compare(file.size() - 4, 4, ".pfm") == 0;
+    if (color.pfm != pfm_file) {
+        throw InputError(std::string("the command writes a ") + (color.pfm ? "PFM" : "PNG") + " but the case's file '" +
+                         file + "' does not end in " + (color.pfm ? ".pfm" : ".png"));
     }
     if (p.get_int("--repeat", 0, 1000000) != 0) throw InputError("the command has --repeat (a golden is rendered once)");
     const auto [width, height] = parse_size("--size", p.get("--size"), kMaxFramebufferSide);
@@ -96,9 +106,18 @@ std::string number(T value) {
     return buffer;
 }
 
+// A channel value: levels as integers, a float image's value as the shortest text that reads
+// back as the same float.
+std::string value(double v, ChannelFormat format) {
+    if (format != ChannelFormat::float32) return number(v);
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(v));
+    return ec == std::errc() ? std::string(buffer, end) : number(v);
+}
+
 template <class Pixel>
-std::string rgba(const Pixel& p) {
-    return number(p[0]) + "," + number(p[1]) + "," + number(p[2]) + "," + number(p[3]);
+std::string rgba(const Pixel& p, ChannelFormat format) {
+    return value(p[0], format) + "," + value(p[1], format) + "," + value(p[2], format) + "," + value(p[3], format);
 }
 
 std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
@@ -106,7 +125,9 @@ std::string size_text(int width, int height) { return std::to_string(width) + "x
 std::string images_text(const testing::GoldenResult& r, const std::string& output_dir) {
     if (r.written.empty()) return r.problem.empty() ? std::string() : "; could not write the images: " + r.problem;
     std::string s = "; images in ";
-    if (r.written.size() == 3) return s + (fs::path(output_dir) / r.name).string() + ".{actual,expected,diff}.png";
+    const std::string base = (fs::path(output_dir) / r.name).string();
+    if (r.written.size() == 3 && r.format != ChannelFormat::float32) return s + base + ".{actual,expected,diff}.png";
+    if (r.written.size() == 3) return s + base + ".{actual,expected}.pfm and " + base + ".diff.png";
     for (std::size_t i = 0; i < r.written.size(); ++i) s += (i ? ", " : "") + r.written[i];
     return s;
 }
@@ -115,14 +136,17 @@ std::string images_text(const testing::GoldenResult& r, const std::string& outpu
 std::string comparison_text(const testing::GoldenResult& r, const Tolerance& t) {
     const CompareResult& c = r.verdict->comparison;
     const auto max_difference = *std::max_element(c.max_abs_difference.begin(), c.max_abs_difference.end());
+    std::string thresholds = number(t.threshold);
+    if (t.relative_threshold > 0) thresholds += ", relative " + number(t.relative_threshold);
+    if (t.ulp_threshold > 0) thresholds += ", " + number(t.ulp_threshold) + " ULP";
     std::string s = std::to_string(c.differing_pixels) + " of " + std::to_string(c.pixel_count) + " pixels differ (threshold " +
-                    number(t.threshold) + "), " + std::to_string(c.unexplained_pixels) + " not explained by position " +
+                    thresholds + "), " + std::to_string(c.unexplained_pixels) + " not explained by position " +
                     number(t.position_tolerance) + ", " + std::to_string(r.verdict->allowed) +
                     " allowed; max channel difference " + number(max_difference);
     if (!c.first_differing_pixels.empty()) {
         const auto& p = c.first_differing_pixels.front();
-        s += "; first at (" + std::to_string(p.x) + "," + std::to_string(p.row) + "): expected " + rgba(p.a) + ", actual " +
-             rgba(p.b);
+        s += "; first at (" + std::to_string(p.x) + "," + std::to_string(p.row) + "): expected " + rgba(p.a, c.format) +
+             ", actual " + rgba(p.b, c.format);
     }
     return s;
 }
@@ -139,6 +163,10 @@ std::string failure_reason(const testing::GoldenResult& r, const Tolerance& t, c
         case GoldenStatus::size_differs:
             return "the golden is " + size_text(r.golden_width, r.golden_height) + ", the actual image " +
                    size_text(r.width, r.height) + images_text(r, output_dir);
+        case GoldenStatus::format_differs:
+            return "the golden is " + std::string(r.golden_format ? channel_format_name(*r.golden_format) : "another type") +
+                   " (" + r.golden_file + "), the actual image " + std::string(channel_format_name(r.format)) +
+                   ": a golden is compared in the actual image's type, never converted" + images_text(r, output_dir);
         case GoldenStatus::missing:
             return "there is no golden " + r.golden_path + " (make it with 'baryviz golden update " + dir + "')" +
                    images_text(r, output_dir);
@@ -147,7 +175,29 @@ std::string failure_reason(const testing::GoldenResult& r, const Tolerance& t, c
     return r.problem;
 }
 
-CaseOutcome run_case(const testing::Manifest& manifest, const testing::ManifestCase& c, const GoldenRunOptions& o) {
+// What run_case found besides its line, for --json.
+struct CaseDetail {
+    std::optional<testing::GoldenResult> result;  // when the image was checked
+    std::string digest_problem;                    // the golden's sha256 is not the manifest's
+};
+
+// The pixel digest of an image file's pixels, in its own type (image/hash.hpp).
+std::string digest_of(const AnyImage& image) {
+    return std::visit([](const auto& i) { return sha256_hex(i); }, image);
+}
+
+// Writes an image as a golden in its own format, as check_golden does (golden.hpp).
+void write_golden_image(const std::string& path, const AnyImage& image) {
+    if (const auto* bytes = std::get_if<ImageRGBA8>(&image)) write_png(path, *bytes);
+    else if (const auto* levels = std::get_if<ImageRGBA16>(&image)) write_png16(path, *levels);
+    else {
+        const ImageRGBA32F& floats = std::get<ImageRGBA32F>(image);
+        write_pfm(path, floats, pfm_channels_for(floats));
+    }
+}
+
+CaseOutcome run_case(const testing::Manifest& manifest, const testing::ManifestCase& c, const GoldenRunOptions& o,
+                     CaseDetail& detail) {
     CaseOutcome outcome;
     auto fail = [&](const std::string& reason, bool bad_input) {
         outcome.failed = true;
@@ -161,20 +211,20 @@ CaseOutcome run_case(const testing::Manifest& manifest, const testing::ManifestC
     const std::string golden_path = (fs::path(o.dir) / c.file).string();
     const Tolerance tolerance = testing::parse_tolerance(c.tolerance);  // checked when it was read
 
-    ImageRGBA8 actual;
+    AnyImage actual;
     if (o.actual_dir) {
         const std::string path = (fs::path(*o.actual_dir) / c.file).string();
         std::error_code ec;
         if (!fs::exists(path, ec)) return fail("there is no actual image " + path, false);
         try {
-            actual = read_png(path);
+            actual = read_image_file(path).image;
         } catch (const InputError& e) {
             return fail(std::string("cannot read the actual image: ") + e.what(), false);
         }
     } else {
         if (c.command.empty()) return fail(manifest.where(c) + ": no command, and no --actual directory", true);
         try {
-            actual = render_golden_command(c.command, o.dir, c.file);
+            actual = render_golden_image(c.command, o.dir, c.file);
         } catch (const InputError& e) {
             return fail(manifest.where(c) + ": cannot render the command: " + e.what(), true);
         }
@@ -185,18 +235,20 @@ CaseOutcome run_case(const testing::Manifest& manifest, const testing::ManifestC
     options.output_dir = o.output_dir;
     options.tolerance = tolerance;
     options.update = o.update;
-    const testing::GoldenResult r = testing::check_golden_file(c.name, golden_path, actual, options);
+    detail.result = std::visit(
+        [&](const auto& image) { return testing::check_golden_file(c.name, golden_path, image, options); }, actual);
+    const testing::GoldenResult& r = *detail.result;
     std::string reason = failure_reason(r, tolerance, o.output_dir, o.dir);
 
     // The golden's pixels must still be the ones the manifest recorded.
-    std::string digest_problem;
+    std::string& digest_problem = detail.digest_problem;
     if (c.sha256 != testing::kNoDigest && r.status != testing::GoldenStatus::missing) {
         std::string golden_digest;
         if (r.status == testing::GoldenStatus::matched && r.verdict && r.verdict->comparison.bitwise_equal) {
-            golden_digest = sha256_hex(actual);  // the same pixels: no second read
+            golden_digest = digest_of(actual);  // the same pixels: no second read
         } else if (!o.update || r.status == testing::GoldenStatus::matched) {
             try {
-                golden_digest = sha256_hex(read_png(golden_path));
+                golden_digest = digest_of(read_image_file(golden_path).image);
             } catch (const InputError&) {
                 // unreadable: the check above says so
             }
@@ -216,19 +268,21 @@ CaseOutcome run_case(const testing::Manifest& manifest, const testing::ManifestC
         }
         if (!written) {  // matched within tolerance, but the golden is not the recorded one: the actual image becomes it
             try {
-                write_png(golden_path, actual);
+                write_golden_image(golden_path, actual);
             } catch (const InputError& e) {
                 return fail(std::string("could not write the golden: ") + e.what(), false);
             }
         }
         outcome.updated = true;
-        outcome.new_sha256 = sha256_hex(actual);
+        outcome.new_sha256 = digest_of(actual);
         const std::string why = r.status == testing::GoldenStatus::created ? std::string("there was no golden")
                                 : !written                                 ? digest_problem
                                 : r.verdict                                ? comparison_text(r, tolerance)
-                                                                           : "the golden was " +
-                                                                                 size_text(r.golden_width, r.golden_height) +
-                                                                                 ", the image " + size_text(r.width, r.height);
+                                : r.golden_format && *r.golden_format != r.format
+                                    ? "the golden was " + std::string(channel_format_name(*r.golden_format)) +
+                                          ", the image " + std::string(channel_format_name(r.format))
+                                    : "the golden was " + size_text(r.golden_width, r.golden_height) + ", the image " +
+                                          size_text(r.width, r.height);
         outcome.line = "updated " + c.name + ": wrote " + golden_path + ", sha256 " + outcome.new_sha256.substr(0, 12) +
                        "... (" + why + ")";
         return outcome;
@@ -241,20 +295,56 @@ CaseOutcome run_case(const testing::Manifest& manifest, const testing::ManifestC
     return fail(reason, false);
 }
 
+// One element of the --json report's "cases" (golden_check.hpp).
+std::string case_json(const testing::ManifestCase& c, const CaseOutcome& outcome, const CaseDetail& detail) {
+    using Json = nlohmann::ordered_json;
+    Json j;
+    j["name"] = c.name;
+    j["file"] = c.file;
+    j["status"] = detail.result ? std::string(testing::status_name(detail.result->status)) : std::string("error");
+    j["passed"] = !outcome.failed;
+    j["line"] = outcome.line;
+    j["sha256_problem"] = detail.digest_problem.empty() ? Json(nullptr) : Json(detail.digest_problem);
+    if (detail.result) {
+        const Json result = Json::parse(detail.result->json(-1));
+        for (auto it = result.begin(); it != result.end(); ++it) {
+            if (!j.contains(it.key()) && it.key() != "schema") j[it.key()] = it.value();
+        }
+    } else {
+        const std::size_t colon = outcome.line.find(": ");
+        j["problem"] = colon == std::string::npos ? outcome.line : outcome.line.substr(colon + 2);
+        j["comparison"] = nullptr;
+    }
+    return j.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+CaseOutcome run_and_report(const testing::Manifest& manifest, const testing::ManifestCase& c, const GoldenRunOptions& o) {
+    CaseDetail detail;
+    CaseOutcome outcome = run_case(manifest, c, o, detail);
+    if (o.json) outcome.json = case_json(c, outcome, detail);
+    return outcome;
+}
+
 }  // namespace
 
 void validate_golden_command(const std::string& command, const std::string& dir, const std::string& file) {
     parse_golden_command(command, dir, file);
 }
 
-ImageRGBA8 render_golden_command(const std::string& command, const std::string& dir, const std::string& file) {
+AnyImage render_golden_image(const std::string& command, const std::string& dir, const std::string& file) {
     const ArgParser p = parse_golden_command(command, dir, file);
     const vis::RenderMode& mode = vis::render_mode_by_name(p.get("--mode"));
     const int threads = static_cast<int>(p.get_int("--threads", 0, 1024));
     const Mesh mesh = render_mesh(p, threads);
     const vis::MeshGeometry geometry = vis::build_mesh_geometry(mesh, threads);
     const vis::Scene scene = render_scene(p, mode, mesh, geometry);
-    return vis::render_image(scene, mode);
+    return render_color_image(p, scene, mode);
+}
+
+ImageRGBA8 render_golden_command(const std::string& command, const std::string& dir, const std::string& file) {
+    AnyImage image = render_golden_image(command, dir, file);
+    if (auto* bytes = std::get_if<ImageRGBA8>(&image)) return std::move(*bytes);
+    throw InputError("the command renders a 16-bit or float image, not an 8-bit one: '" + command + "'");
 }
 
 std::vector<CaseOutcome> run_golden_cases(const testing::Manifest& manifest, const std::vector<std::size_t>& selected,
@@ -264,7 +354,7 @@ std::vector<CaseOutcome> run_golden_cases(const testing::Manifest& manifest, con
     const std::size_t threads = std::min<std::size_t>(static_cast<std::size_t>(std::max(options.jobs, 1)), n);
     if (threads <= 1) {
         for (std::size_t k = 0; k < n; ++k) {
-            outcomes[k] = run_case(manifest, manifest.cases.at(selected[k]), options);
+            outcomes[k] = run_and_report(manifest, manifest.cases.at(selected[k]), options);
             out << outcomes[k].line << '\n' << std::flush;
         }
         return outcomes;
@@ -280,7 +370,7 @@ std::vector<CaseOutcome> run_golden_cases(const testing::Manifest& manifest, con
             CaseOutcome outcome;
             std::exception_ptr thrown;
             try {
-                outcome = run_case(manifest, manifest.cases.at(selected[k]), options);
+                outcome = run_and_report(manifest, manifest.cases.at(selected[k]), options);
             } catch (...) {
                 thrown = std::current_exception();
                 outcome.failed = true;

@@ -84,22 +84,9 @@ struct RenderOutputs {
 RenderOutputs render_outputs(const ArgParser& p) {
     RenderOutputs o;
     o.color_path = p.get("-o");
-    if (p.has("--format")) {
-        const std::string format = p.get("--format");
-        if (format != "png" && format != "pfm") throw InputError("--format: expected png or pfm, got '" + format + "'");
-        o.pfm = format == "pfm";
-    } else {
-        o.pfm = lower_extension(o.color_path) == ".pfm";
-    }
-    if (p.has("--target")) {
-        const std::string target = p.get("--target");
-        if (target != "rgba8" && target != "rgba32f") {
-            throw InputError("--target: expected rgba8 or rgba32f, got '" + target + "'");
-        }
-        o.target = target == "rgba32f" ? ColorFormat::rgba32f : ColorFormat::rgba8;
-    } else {
-        o.target = o.pfm ? ColorFormat::rgba32f : ColorFormat::rgba8;
-    }
+    const RenderColorOutput color = render_color_output(p);
+    o.pfm = color.pfm;
+    o.target = color.target;
     check_output_path("-o", o.color_path);
     if (p.has("--depth-out")) {
         o.depth_path = p.get("--depth-out");
@@ -122,13 +109,14 @@ RenderOutputs render_outputs(const ArgParser& p) {
 
 std::vector<std::uint8_t> encode_float_color(const ImageRGBA32F& image, bool pfm, const std::string& path,
                                              std::string& what) {
-    if (pfm) {
-        const PfmChannels channels = pfm_channels_for(image);
+    const AnyImage file = render_file_image(image, pfm);
+    if (const auto* floats = std::get_if<ImageRGBA32F>(&file)) {
+        const PfmChannels channels = pfm_channels_for(*floats);
         what = std::string("PFM ") + pfm_magic(channels) + ", 32-bit float";
-        return encode_pfm(image, channels, path);
+        return encode_pfm(*floats, channels, path);
     }
     what = "16-bit PNG";
-    return encode_png16(to_rgba16(image), path);
+    return encode_png16(std::get<ImageRGBA16>(file), path);
 }
 
 void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
@@ -136,6 +124,48 @@ void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes
 }
 
 }  // namespace
+
+RenderColorOutput render_color_output(const ArgParser& p) {
+    RenderColorOutput o;
+    if (p.has("--format")) {
+        const std::string format = p.get("--format");
+        if (format != "png" && format != "pfm") throw InputError("--format: expected png or pfm, got '" + format + "'");
+        o.pfm = format == "pfm";
+    } else {
+        o.pfm = lower_extension(p.get("-o")) == ".pfm";
+    }
+    if (p.has("--target")) {
+        const std::string target = p.get("--target");
+        if (target != "rgba8" && target != "rgba32f") {
+            throw InputError("--target: expected rgba8 or rgba32f, got '" + target + "'");
+        }
+        o.target = target == "rgba32f" ? ColorFormat::rgba32f : ColorFormat::rgba8;
+    } else {
+        o.target = o.pfm ? ColorFormat::rgba32f : ColorFormat::rgba8;
+    }
+    return o;
+}
+
+AnyImage render_file_image(AnyImage rendered, bool pfm) {
+    if (auto* bytes = std::get_if<ImageRGBA8>(&rendered)) {
+        if (!pfm) return rendered;
+        return to_rgba32f(*bytes);
+    }
+    if (auto* floats = std::get_if<ImageRGBA32F>(&rendered)) {
+        if (pfm) return rendered;
+        return to_rgba16(*floats);
+    }
+    return rendered;  // already 16-bit
+}
+
+AnyImage render_color_image(const ArgParser& p, const vis::Scene& scene, const vis::RenderMode& mode) {
+    const RenderColorOutput o = render_color_output(p);
+    if (o.target == ColorFormat::rgba8) return render_file_image(vis::render_image(scene, mode), o.pfm);
+    if (scene.colorbar) throw InputError("--colorbar needs --target rgba8 (the colour bar is drawn at 8 bits)");
+    vis::validate_scene(scene, mode);
+    const Framebuffer fb = vis::render(scene, mode, o.target);
+    return render_file_image(fb.read_rgba32f(scene.state.threads), o.pfm);
+}
 
 bool orient_outward(Mesh& mesh, int threads) {
     validate_mesh(mesh);

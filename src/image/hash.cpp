@@ -129,6 +129,35 @@ std::string sha256_hex(std::string_view bytes) {
 
 std::string sha256_hex(const ImageRGBA8& image) { return sha256_hex(std::span<const std::uint8_t>(image.pixels)); }
 
+namespace {
+
+// The samples as little-endian bytes (whatever the machine's order), in chunks.
+template <class Channel, class Bits>
+std::string sha256_little_endian(const std::vector<Channel, DefaultInitAllocator<Channel>>& samples) {
+    Sha256 hash;
+    std::uint8_t chunk[4096];
+    std::size_t n = 0;
+    for (const Channel sample : samples) {
+        Bits bits;
+        std::memcpy(&bits, &sample, sizeof bits);
+        for (std::size_t i = 0; i < sizeof bits; ++i) chunk[n++] = static_cast<std::uint8_t>(bits >> (8 * i));
+        if (n == sizeof chunk) {
+            hash.update(chunk, n);
+            n = 0;
+        }
+    }
+    hash.update(chunk, n);
+    return to_hex(hash.digest());
+}
+
+}  // namespace
+
+std::string sha256_hex(const ImageRGBA16& image) {
+    return sha256_little_endian<std::uint16_t, std::uint16_t>(image.pixels);
+}
+
+std::string sha256_hex(const ImageRGBA32F& image) { return sha256_little_endian<float, std::uint32_t>(image.pixels); }
+
 std::string sha256_hex_of_file(const std::string& path) {
     std::error_code ignored;
     if (std::filesystem::is_directory(path, ignored)) throw InputError("cannot read '" + path + "': is a directory");

@@ -1,11 +1,14 @@
 // End-to-end tests of `baryviz golden check|update` on a user's own manifest: the lines, the
 // summary's counts, the exit codes, the images of a failure, sharding, --jobs and --actual.
 #include "baryviz/image/hash.hpp"
+#include "baryviz/image/image_file.hpp"
+#include "baryviz/image/pfm.hpp"
 #include "baryviz/image/png.hpp"
 
 #include "cli/cli_run.hpp"
 
 #include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +19,8 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+using baryviz::ImageRGBA32F;
+using baryviz::PfmHeader;
 using baryviz::test::contains;
 using baryviz::test::quote;
 using baryviz::test::Run;
@@ -312,8 +317,10 @@ TEST_CASE("golden cli: malformed manifests and commands are bad input with file:
         {header + "ico\texact\t-\tbaryviz render --shape icosphere:1 --no-such-flag -o ico.png\n", m + ":2: case 'ico': "},
         {header + "ico\texact\t-\tbaryviz render --shape icosphere:1 --backend gl -o ico.png\n", m + ":2: case 'ico': the command's --backend is not cpu"},
         {header + "ico\texact\t-\tbaryviz compare a.png b.png\n", m + ":2: case 'ico': the command is not 'baryviz render ...'"},
-        {header + "ico\texact\t-\tbaryviz render --shape icosphere:1 --target rgba32f -o ico.png\n",
-         m + ":2: case 'ico': the command asks for a float, 16-bit or depth image"},
+        {header + "ico\texact\t-\tbaryviz render --shape icosphere:1 --depth-out d.pfm -o ico.png\n",
+         m + ":2: case 'ico': the command has --depth-out"},
+        {header + "ico\texact\t-\tbaryviz render --shape icosphere:1 --format pfm -o ico.png\n",
+         m + ":2: case 'ico': the command writes a PFM but the case's file 'ico.png' does not end in .pfm"},
     };
     for (const Bad& b : bad) {
         CAPTURE(b.text);
@@ -350,4 +357,160 @@ TEST_CASE("golden cli: the default output directory is golden-out in the current
     CHECK(fs::exists(g.root.file("golden-out/ico.diff.png")));
     // --output may not be the goldens' directory.
     CHECK(baryviz::test::run_baryviz("golden check " + quote(g.dir) + " --output " + quote(g.dir)).status == 2);
+}
+
+namespace {
+
+// A manifest of three formats: an 8-bit PNG, a float PFM (--format pfm) and a 16-bit PNG
+// (--target rgba32f --format png).
+const char* kFormatsManifest =
+    "name\tfile\ttolerance\tsha256\tcommand\n"
+    "ico\tico.png\texact\t-\tbaryviz render --shape icosphere:1 --mode barycentric --size 32x32 -o ico.png\n"
+    "hdr\thdr.pfm\tthreshold=1e-6\t-\tbaryviz render --shape icosphere:1 --mode interpolate --size 32x32 --format pfm -o hdr.pfm\n"
+    "deep\tdeep.png\texact\t-\tbaryviz render --shape icosphere:1 --mode interpolate --size 32x32 --target rgba32f --format png -o deep.png\n";
+
+struct FormatGoldens {
+    ScratchDir root{"golden-formats"};
+    std::string dir = root.file("goldens");
+    std::string out = root.file("out");
+    FormatGoldens() {
+        fs::create_directories(dir);
+        write_text(dir + "/manifest.tsv", kFormatsManifest);
+        const Run made = run("update");
+        CAPTURE(made.output);
+        REQUIRE(made.status == 0);
+    }
+    Run run(const std::string& action, const std::string& more = "") const {
+        return baryviz::test::run_baryviz("golden " + action + " " + quote(dir) + " --output " + quote(out) + " " + more);
+    }
+};
+
+}  // namespace
+
+TEST_CASE("golden cli: float (PFM) and 16-bit goldens rendered by their commands are made and checked in their own types") {
+    FormatGoldens g;
+    PfmHeader header;
+    const ImageRGBA32F hdr = baryviz::read_pfm(g.dir + "/hdr.pfm", &header);
+    CHECK(hdr.width == 32);
+    CHECK(baryviz::read_png_header(g.dir + "/deep.png").bit_depth == 16);
+    CHECK(baryviz::read_png_header(g.dir + "/ico.png").bit_depth == 8);
+    // The recorded sha256 is that of the golden's pixels in their own type.
+    const std::string manifest = read_text(g.dir + "/manifest.tsv");
+    CHECK(contains(manifest, "hdr\thdr.pfm\tthreshold=1e-6\t" + baryviz::sha256_hex(hdr) + "\t"));
+    const Run run = g.run("check");
+    CAPTURE(run.output);
+    CHECK(run.status == 0);
+    CHECK(run.output == "ok   ico\nok   hdr\nok   deep\ngolden check: 0 of 3 cases failed\n");
+}
+
+TEST_CASE("golden cli: a PFM case via --actual passes, and a wrong one fails with one FAIL line and three files") {
+    FormatGoldens g;
+    const std::string actual = g.root.file("gpu");
+    fs::create_directories(actual);
+    for (const char* file : {"ico.png", "hdr.pfm", "deep.png"}) fs::copy_file(g.dir + "/" + file, actual + "/" + file);
+    Run run = g.run("check", "--actual " + quote(actual));
+    CAPTURE(run.output);
+    CHECK(run.status == 0);
+
+    // Within threshold=1e-6: still ok; beyond it: FAIL.
+    ImageRGBA32F image = baryviz::read_pfm(actual + "/hdr.pfm");
+    image.at(16, 16)[0] += 5e-7f;
+    baryviz::write_pfm(actual + "/hdr.pfm", image, baryviz::pfm_channels_for(image));
+    run = g.run("check", "--actual " + quote(actual));
+    CHECK(run.status == 0);
+    image.at(16, 16)[0] += 0.25f;
+    baryviz::write_pfm(actual + "/hdr.pfm", image, baryviz::pfm_channels_for(image));
+    run = g.run("check", "--actual " + quote(actual));
+    CAPTURE(run.output);
+    CHECK(run.status == 1);
+    CHECK(count_of(run.output, "FAIL ") == 1);
+    CHECK(contains(run.output, "ok   ico\nFAIL hdr: 1 of 1024 pixels differ (threshold 1e-06), 1 not explained by position 0"));
+    CHECK(contains(run.output, "images in " + g.out + "/hdr.{actual,expected}.pfm and " + g.out + "/hdr.diff.png\nok   deep\n"));
+    CHECK(lines_of(run.output).back() == "golden check: 1 of 3 cases failed");
+    CHECK(std::get<ImageRGBA32F>(baryviz::read_image(g.out + "/hdr.actual.pfm")).pixels == image.pixels);
+    CHECK(std::holds_alternative<ImageRGBA32F>(baryviz::read_image(g.out + "/hdr.expected.pfm")));
+    const baryviz::AnyImage diff = baryviz::read_image(g.out + "/hdr.diff.png");
+    CHECK(std::holds_alternative<baryviz::ImageRGBA8>(diff));
+    CHECK(baryviz::image_height(diff) > 32);  // the readable diff: a legend below
+
+    // An 8-bit image where the golden is 16-bit: a clear failure, not a conversion.
+    baryviz::write_png(actual + "/deep.png", baryviz::to_rgba8(baryviz::read_image(g.dir + "/deep.png")));
+    run = g.run("check", "--actual " + quote(actual));
+    CAPTURE(run.output);
+    CHECK(contains(run.output, "FAIL deep: the golden is 16-bit (PNG, 16-bit RGBA), the actual image 8-bit: a golden is "
+                               "compared in the actual image's type, never converted"));
+}
+
+TEST_CASE("golden cli: a 16-bit golden one level off fails at exact and passes at threshold=1") {
+    FormatGoldens g;
+    baryviz::ImageRGBA16 deep = std::get<baryviz::ImageRGBA16>(baryviz::read_image(g.dir + "/deep.png"));
+    std::uint16_t& level = deep.at(16, 16)[1];
+    level = static_cast<std::uint16_t>(level == 65535 ? level - 1 : level + 1);
+    baryviz::write_png16(g.dir + "/deep.png", deep);
+    std::string manifest = read_text(g.dir + "/manifest.tsv");
+    const std::size_t at = manifest.find("deep\tdeep.png\texact\t") + 20;
+    manifest.replace(at, 64, baryviz::sha256_hex(deep));
+    write_text(g.dir + "/manifest.tsv", manifest);
+    Run run = g.run("check");
+    CAPTURE(run.output);
+    CHECK(run.status == 1);
+    CHECK(contains(run.output, "FAIL deep: 1 of 1024 pixels differ (threshold 0), 1 not explained by position 0, 0 allowed; "
+                               "max channel difference 1"));
+    manifest.replace(manifest.find("deep\tdeep.png\texact\t"), 19, "deep\tdeep.png\tthreshold=1");
+    write_text(g.dir + "/manifest.tsv", manifest);
+    run = g.run("check");
+    CHECK(run.status == 0);
+}
+
+TEST_CASE("golden cli: check --json writes one document with every case and the right counts") {
+    FormatGoldens g;
+    const std::string actual = g.root.file("gpu");
+    fs::create_directories(actual);
+    for (const char* file : {"ico.png", "hdr.pfm"}) fs::copy_file(g.dir + "/" + file, actual + "/" + file);
+    ImageRGBA32F image = baryviz::read_pfm(actual + "/hdr.pfm");
+    image.at(3, 4)[2] = 7.0f;
+    baryviz::write_pfm(actual + "/hdr.pfm", image, baryviz::pfm_channels_for(image));
+    const std::string json_path = g.root.file("report.json");
+    const Run run = g.run("check", "--actual " + quote(actual) + " --json " + quote(json_path));
+    CAPTURE(run.output);
+    CHECK(run.status == 1);
+    const nlohmann::json j = nlohmann::json::parse(read_text(json_path));
+    CHECK(j["schema"] == "baryviz.golden-check/1");
+    CHECK(j["dir"] == g.dir);
+    CHECK(j["actual"] == actual);
+    CHECK(j["shard"]["index"] == 0);
+    CHECK(j["shard"]["count"] == 1);
+    CHECK(j["checked"] == 3);
+    CHECK(j["failed"] == 2);
+    REQUIRE(j["cases"].size() == 3);
+    const nlohmann::json& ico = j["cases"][0];
+    CHECK(ico["name"] == "ico");
+    CHECK(ico["status"] == "matched");
+    CHECK(ico["passed"] == true);
+    CHECK(ico["line"] == "ok   ico");
+    CHECK(ico["comparison"]["bitwise_equal"] == true);
+    const nlohmann::json& hdr = j["cases"][1];
+    CHECK(hdr["status"] == "differs");
+    CHECK(hdr["passed"] == false);
+    CHECK(hdr["format"] == "float");
+    CHECK(hdr["comparison"]["schema"] == "baryviz.compare/1");
+    CHECK(hdr["comparison"]["compared_as"] == "float");
+    CHECK(hdr["comparison"]["unexplained_pixels"] == 1);
+    CHECK(hdr["written"].size() == 3);
+    const nlohmann::json& deep = j["cases"][2];
+    CHECK(deep["status"] == "error");  // no actual image: not checked
+    CHECK(deep["passed"] == false);
+    CHECK(deep["comparison"].is_null());
+    CHECK(contains(deep["problem"].get<std::string>(), "there is no actual image"));
+
+    // Sharded: only that shard's cases.
+    const Run shard = g.run("check", "--shard 1/2 --json " + quote(json_path));
+    CHECK(shard.status == 0);
+    const nlohmann::json s = nlohmann::json::parse(read_text(json_path));
+    CHECK(s["shard"]["index"] == 1);
+    CHECK(s["shard"]["count"] == 2);
+    CHECK(s["checked"] == 1);
+    CHECK(s["failed"] == 0);
+    CHECK(s["cases"][0]["name"] == "hdr");
+    CHECK(g.run("update", "--json " + quote(json_path)).status == 2);
 }

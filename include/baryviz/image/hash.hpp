@@ -43,6 +43,12 @@ std::string sha256_hex(std::string_view bytes);
 // Unlike the digest of the PNG file, it does not change when another zlib or stb version
 // encodes the same pixels differently.
 std::string sha256_hex(const ImageRGBA8& image);
+// The same for 16-bit and float images: the width*height*4 samples, top row first, each as its
+// little-endian bytes (2 for a 16-bit level, the 4 bytes of the IEEE-754 binary32 value for a
+// float, NaN payloads and -0 included), e.g. `convert IMAGE.png -depth 16 -endian LSB rgba:- |
+// sha256sum` for a 16-bit PNG. (The golden manifests record these for 16-bit and PFM goldens.)
+std::string sha256_hex(const ImageRGBA16& image);
+std::string sha256_hex(const ImageRGBA32F& image);
 
 // Hexadecimal digest of a whole file's bytes; throws InputError naming the file if it cannot be read.
 std::string sha256_hex_of_file(const std::string& path);

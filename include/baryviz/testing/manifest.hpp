@@ -16,10 +16,13 @@
 // all but `name` may be left out:
 //   name       the case's name: letters, digits, '_', '-', '+', '.', not starting with '.', without
 //              "..", at most 200 characters (check_golden's rule, golden.hpp); unique. The
-//              images of a failure are OUT_DIR/<name>.actual.png, .expected.png, .diff.png.
+//              images of a failure are OUT_DIR/<name>.actual.EXT, .expected.EXT (EXT the
+//              golden's: png or pfm) and .diff.png.
 //   file       the golden, relative to the manifest's directory: '/'-separated parts, each made
 //              of the name characters and not starting with '.', ending in an image extension
-//              (kManifestImageExtensions); unique. Default: <name>.png.
+//              (kManifestImageExtensions: .png for an 8-bit or 16-bit PNG, .pfm for a float
+//              image); unique. Default: <name>.png. The actual image must have the golden's
+//              channel type (golden.hpp).
 //   tolerance  `exact` (default: every channel of every pixel equal), or a comma-separated list
 //              of KEY=VALUE (kToleranceKeys, each at most once), for baryviz::Tolerance
 //              (image/verdict.hpp):
@@ -65,7 +68,8 @@ inline constexpr std::size_t kMaxManifestCases = 10000;
 inline constexpr std::size_t kMaxManifestFileLength = 400;   // the `file` field, in bytes
 
 // The extensions a golden's file may have (the loader decides what it can read).
-inline constexpr std::string_view kManifestImageExtensions[] = {".png"};
+// ".png": an 8-bit or 16-bit PNG; ".pfm": a float image (golden.hpp).
+inline constexpr std::string_view kManifestImageExtensions[] = {".png", ".pfm"};
 
 // The columns, in the order a new manifest has them.
 inline constexpr std::string_view kManifestColumns[] = {"name", "file", "tolerance", "sha256", "command"};
