@@ -6,6 +6,7 @@
 // bad flag, unwritable output image).
 #include "args.hpp"
 #include "commands.hpp"
+#include "tolerance_flags.hpp"
 
 #include "baryviz/image/convert.hpp"
 #include "baryviz/image/diff_image.hpp"
@@ -50,21 +51,6 @@ std::string bucket_label(const DifferenceBucket& b, ChannelFormat f) {
     if (f == ChannelFormat::float32) return format("(%g,%g]", b.low, b.high);
     const long long low = static_cast<long long>(b.low) + 1, high = static_cast<long long>(b.high);
     return low == high ? format("%lld", low) : format("%lld-%lld", low, high);
-}
-
-// Parses `--max-diff-pixels N` or `P%` into the tolerance's fixed or area part of the budget.
-void parse_outlier_budget(const std::string& text, Tolerance& tolerance) {
-    if (!text.empty() && text.back() == '%') {
-        const double percent = parse_number("--max-diff-pixels", text.substr(0, text.size() - 1));
-        if (!(percent >= 0.0 && percent <= 100.0)) {
-            throw InputError("--max-diff-pixels: a share must be between 0% and 100%, got '" + text + "'");
-        }
-        tolerance.max_outlier_percent = percent;
-        return;
-    }
-    const long long count = parse_integer("--max-diff-pixels", text);
-    if (count < 0) throw InputError("--max-diff-pixels: expected a count >= 0 or a share like 0.1%, got '" + text + "'");
-    tolerance.max_outlier_pixels = static_cast<std::uint64_t>(count);
 }
 
 // Both images in one channel format: the wider of the two, converted exactly (8-bit to 16-bit
@@ -181,18 +167,9 @@ int run_compare(int argc, char** argv) {
         "(8-bit widened to 16-bit exactly, integers to float as v/255 or v/65535).\n"
         "Coordinates are (x, row from the top). Exit status: 0 within tolerance, 1 outside, 2 on an error.");
     args.positional("A", "first image (the reference, say): .png or .pfm, recognised by its bytes")
-        .positional("B", "second image")
-        .option("--threshold", "T",
-                "largest per-channel difference still counted as equal: levels 0..255 (8-bit), 0..65535 (16-bit), "
-                "or a value (float)",
-                "0")
-        .option("--relative", "R", "float images: a difference up to R * max(|a|, |b|) is equal too", "0")
-        .option("--ulp", "N", "float images: values at most N representable floats apart are equal too", "0")
-        .option("--position-tolerance", "P", "pixels an edge may move, 0.." + std::to_string(kMaxPositionTolerance),
-                "0")
-        .option("--max-diff-pixels", "N|P%", "unexplained pixels allowed: a count, or a share of the area", "0")
-        .option("--outliers-per-100px", "R", "unexplained pixels allowed per 100 px of width + height", "0")
-        .option("--diff", "OUT.png",
+        .positional("B", "second image");
+    add_tolerance_flags(args, /*defaults_are_exact=*/true, /*float_flags=*/true);
+    args.option("--diff", "OUT.png",
                 "write a diff image: A dimmed to grey under the differences, coloured by class and magnitude, "
                 "with a legend")
         .option("--diff-crop", "S",
@@ -203,12 +180,7 @@ int run_compare(int argc, char** argv) {
     if (!args.parse(argc, argv)) return 0;
 
     Tolerance tolerance;
-    tolerance.threshold = args.get_double("--threshold");
-    tolerance.relative_threshold = args.get_double("--relative");
-    tolerance.ulp_threshold = static_cast<std::uint32_t>(args.get_int("--ulp", 0, 0xffffffffLL));
-    tolerance.position_tolerance = static_cast<int>(args.get_int("--position-tolerance", 0, kMaxPositionTolerance));
-    parse_outlier_budget(args.get("--max-diff-pixels"), tolerance);
-    tolerance.outliers_per_100px = args.get_double("--outliers-per-100px");
+    apply_tolerance_flags(args, /*float_flags=*/true, tolerance);
     const std::string path_a = *args.positional_value("A");
     const std::string path_b = *args.positional_value("B");
 

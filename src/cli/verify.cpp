@@ -5,6 +5,7 @@
 // context (one line).
 #include "args.hpp"
 #include "commands.hpp"
+#include "tolerance_flags.hpp"
 #include "gl_backend.hpp"
 #include "mesh_input.hpp"
 #include "scene_options.hpp"
@@ -15,6 +16,7 @@
 #include "baryviz/gl/headless.hpp"
 #include "baryviz/gl/mode_programs.hpp"
 #include "baryviz/gl/tolerance.hpp"
+#include "baryviz/image/diff_image.hpp"
 #include "baryviz/image/png.hpp"
 #include "baryviz/pipeline/fixed_point.hpp"
 #include "baryviz/vis/mesh_geometry.hpp"
@@ -83,7 +85,7 @@ void print_where(std::ostream& out, const CompareResult& c) {
                       d.b[0], d.b[1], d.b[2]);
         out << line;
     }
-    out << " (-o DIR writes the heatmap)\n";
+    out << " (-o DIR writes the diff images)\n";
 }
 
 std::vector<const vis::RenderMode*> selected_modes(const ArgParser& p) {
@@ -112,7 +114,8 @@ std::uint64_t visibility_differences(gl::HeadlessRenderer& renderer, const vis::
 }  // namespace
 
 int run_verify(int argc, char** argv) {
-    ArgParser p("verify", "MESH|--shape S [--mode M | --all-modes] [--threshold N] [--position-tolerance P] [-o DIR]",
+    ArgParser p("verify", "MESH|--shape S [--mode M | --all-modes] [--threshold T] [--position-tolerance P]\n"
+                "        [--max-diff-pixels N|P%] [--outliers-per-100px R] [-o DIR]",
                 "Renders the same scene with the CPU reference and with OpenGL (offscreen, EGL) and compares them mode\n"
                 "by mode: pixels differing, the largest channel difference, pixels not explained within the threshold\n"
                 "T and position tolerance P against the outliers allowed, PSNR. The defaults of T, P and the outlier\n"
@@ -123,28 +126,15 @@ int run_verify(int argc, char** argv) {
     add_mesh_input_options(p);
     p.option("--mode", "MODE", "the mode to compare (see 'baryviz render --help')", "barycentric");
     p.flag("--all-modes", "compare every mode");
-    p.option("--threshold", "N", "per-channel difference counted as equal, 0..255 (default: each mode's)");
-    p.option("--position-tolerance", "P",
-             "pixels an edge may move, 0.." + std::to_string(kMaxPositionTolerance) + " (default: each mode's)");
-    p.option("--outliers", "R", "unexplained pixels allowed per 100 pixels of width + height (default: each mode's)");
-    p.option("-o", "DIR", "write <mode>-reference.png, <mode>-gl.png and <mode>-heatmap.png (the error mask of "
-                          "'baryviz compare': green equal, yellow explained by position, red different) into DIR");
+    add_tolerance_flags(p, /*defaults_are_exact=*/false, /*float_flags=*/false);
+    p.option("-o", "DIR", "write <mode>-reference.png, <mode>-gl.png, <mode>-diff.png (the diff image of "
+                          "'baryviz compare --diff') and <mode>-heatmap.png (its flat error mask) into DIR");
     p.option("--glsl-dir", "DIR", "use the *.glsl files of DIR instead of the embedded ones of the same name");
     add_view_options(p, "256x256");
     add_scene_options(p);
     if (!p.parse(argc, argv)) return 0;
 
     const std::vector<const vis::RenderMode*> modes = selected_modes(p);
-    std::optional<int> threshold, position;
-    std::optional<double> outliers;
-    if (p.has("--threshold")) threshold = static_cast<int>(p.get_int("--threshold", 0, 255));
-    if (p.has("--position-tolerance")) {
-        position = static_cast<int>(p.get_int("--position-tolerance", 0, kMaxPositionTolerance));
-    }
-    if (p.has("--outliers")) {
-        outliers = p.get_double("--outliers");
-        if (!(*outliers >= 0.0 && *outliers <= 1.0e6)) throw InputError("--outliers: expected a number >= 0");
-    }
     vis::Scene base;
     apply_view_options(p, kMaxFramebufferSide, base);
     const std::string out_dir = p.has("-o") ? p.get("-o") : "";
@@ -168,9 +158,7 @@ int run_verify(int argc, char** argv) {
         Row row;
         row.mode = std::string(mode->name);
         row.tolerance = gl::default_tolerance(mode->name);
-        if (threshold) row.tolerance.threshold = *threshold;
-        if (position) row.tolerance.position_tolerance = *position;
-        if (outliers) row.tolerance.outliers_per_100px = *outliers;
+        apply_tolerance_flags(p, /*float_flags=*/false, row.tolerance);
         vis::Scene scene = base;
         try {
             apply_scene_options(p, *mode, geometry, scene);
@@ -218,6 +206,9 @@ int run_verify(int argc, char** argv) {
             const std::string stem = (std::filesystem::path(out_dir) / row.mode).string();
             write_png(stem + "-reference.png", reference);
             write_png(stem + "-gl.png", image);
+            DiffImageOptions look;
+            look.crop_scale = 4;
+            write_png(stem + "-diff.png", diff_image(reference, row.verdict->comparison.map, look));
             write_png(stem + "-heatmap.png", row.verdict->comparison.error_mask);
         }
     }

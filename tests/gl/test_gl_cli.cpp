@@ -80,7 +80,7 @@ TEST_CASE("verify with a wrong shader from --glsl-dir: exit 1, the mode marked, 
 TEST_CASE("verify's flags override the tolerance for every mode") {
     BARYVIZ_REQUIRE_LLVMPIPE(renderer);
     // Exact comparison of a mode that differs by rounding: outside tolerance.
-    const test::Run strict = run_baryviz("verify --shape icosphere --mode phong --size 96x96 --threshold 0 --outliers 0");
+    const test::Run strict = run_baryviz("verify --shape icosphere --mode phong --size 96x96 --threshold 0 --outliers-per-100px 0");
     INFO(strict.output);
     CHECK(strict.status == 1);
     CHECK(contains(strict.output, "   0  0 "));  // T and P as given
@@ -94,7 +94,7 @@ TEST_CASE("GL command errors are one line with exit status 2") {
     const char* cases[] = {
         "verify --shape icosphere --mode no-such-mode",
         "verify --shape icosphere --all-modes --mode phong",
-        "verify --shape icosphere --outliers -1",
+        "verify --shape icosphere --outliers-per-100px -1",
         "verify --shape icosphere --glsl-dir /nonexistent/dir",
         "verify --shape icosphere --mode barycentric --data gaussian",
         "verify",
