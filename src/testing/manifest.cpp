@@ -133,13 +133,31 @@ Manifest new_manifest(const std::vector<std::string>& comments, std::vector<std:
     return m;
 }
 
+// A case without a `file`: the command's output (its last `-o FILE`) when it has a command,
+// otherwise <name>.png.
+static std::string default_file(const ManifestCase& c) {
+    std::string output;
+    std::size_t pos = 0;
+    std::string previous;
+    while (pos < c.command.size()) {
+        const std::size_t start = c.command.find_first_not_of(" \t", pos);
+        if (start == std::string::npos) break;
+        const std::size_t end = std::min(c.command.find_first_of(" \t", start), c.command.size());
+        std::string word = c.command.substr(start, end - start);
+        if (previous == "-o") output = word;
+        previous = std::move(word);
+        pos = end;
+    }
+    return output.empty() ? c.name + ".png" : output;
+}
+
 void add_case(Manifest& manifest, ManifestCase c) {
     Index index;
     for (const ManifestCase& existing : manifest.cases) {
         index.names.insert(existing.name);
         index.files.insert(existing.file);
     }
-    if (c.file.empty()) c.file = c.name + ".png";
+    if (c.file.empty()) c.file = default_file(c);
     add_checked(manifest, std::move(c), index, manifest.path);
 }
 
@@ -208,7 +226,7 @@ Manifest parse_manifest(std::string_view text, const std::string& path) {
             else if (columns[i] == "sha256") c.sha256 = value;
             else c.command = value;
         }
-        if (!file_given && detail::golden_name_problem(c.name).empty()) c.file = c.name + ".png";
+        if (!file_given && detail::golden_name_problem(c.name).empty()) c.file = default_file(c);
         add_checked(m, std::move(c), index, where);
     }
     if (!header_seen) throw InputError(path + ": no header row (expected the columns, e.g. '" + known_columns() + "', tab-separated)");
@@ -234,7 +252,7 @@ std::string manifest_text(Manifest m) {
     const bool needs_sha256 = std::any_of(m.cases.begin(), m.cases.end(), [](const ManifestCase& c) { return c.sha256 != kNoDigest; });
     const bool needs_command = std::any_of(m.cases.begin(), m.cases.end(), [](const ManifestCase& c) { return !c.command.empty(); });
     const bool needs_tolerance = std::any_of(m.cases.begin(), m.cases.end(), [](const ManifestCase& c) { return c.tolerance != "exact"; });
-    const bool needs_file = std::any_of(m.cases.begin(), m.cases.end(), [](const ManifestCase& c) { return c.file != c.name + ".png"; });
+    const bool needs_file = std::any_of(m.cases.begin(), m.cases.end(), [](const ManifestCase& c) { return c.file != default_file(c); });
     auto ensure = [&](bool needed, const char* column) {
         if (needed && std::find(m.columns.begin(), m.columns.end(), column) == m.columns.end()) m.columns.emplace_back(column);
     };

@@ -309,7 +309,7 @@ TEST_CASE("golden cli: malformed manifests and commands are bad input with file:
         {header + "ico\tsharp=1\t-\t" + command_of(kTwo[0]) + "\n", m + ":2: unknown tolerance key 'sharp'"},
         {"name\tfile\nico\t../ico.png\n", m + ":2: the file '../ico.png' contains \"..\""},
         {"name\nsub/ico\n", m + ":2: the name 'sub/ico' contains '/'"},
-        {header + "ico\texact\t-\tbaryviz render --shape icosphere:1 --size 32x32 -o other.png\n",
+        {"name\tfile\tcommand\nico\tico.png\tbaryviz render --shape icosphere:1 --size 32x32 -o other.png\n",
          m + ":2: case 'ico': the command writes 'other.png' (-o), not the case's file 'ico.png'"},
         {header + "ico\texact\t-\tbaryviz render --shape icosphere:1 --size 100000x100000 -o ico.png\n", m + ":2: case 'ico': --size"},
         {header + "ico\texact\t-\tbaryviz render --shape icosphere:1 --size 8192x8192 -o ico.png\n",

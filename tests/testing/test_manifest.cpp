@@ -139,3 +139,16 @@ TEST_CASE("manifest: tolerances") {
         CHECK_THROWS_AS(parse_tolerance(bad), InputError);
     }
 }
+
+TEST_CASE("manifest: without a file column, a case's file is its command's -o output, else NAME.png") {
+    const std::string text =
+        "name\tcommand\n"
+        "hdr\tbaryviz render --shape torus --format pfm -o hdr.pfm\n"
+        "plain\t\n";
+    const Manifest m = parse_manifest(text, "m.tsv");
+    REQUIRE(m.cases.size() == 2);
+    CHECK(m.cases[0].file == "hdr.pfm");
+    CHECK(m.cases[1].file == "plain.png");
+    // The writer needs no file column for defaults, so the text comes back unchanged.
+    CHECK(baryviz::testing::manifest_text(m) == text);
+}

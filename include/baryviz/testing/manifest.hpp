@@ -21,8 +21,8 @@
 //   file       the golden, relative to the manifest's directory: '/'-separated parts, each made
 //              of the name characters and not starting with '.', ending in an image extension
 //              (kManifestImageExtensions: .png for an 8-bit or 16-bit PNG, .pfm for a float
-//              image); unique. Default: <name>.png. The actual image must have the golden's
-//              channel type (golden.hpp).
+//              image); unique. Default: the command's -o FILE, or <name>.png without a command.
+//              The actual image must have the golden's channel type (golden.hpp).
 //   tolerance  `exact` (default: every channel of every pixel equal), or a comma-separated list
 //              of KEY=VALUE (kToleranceKeys, each at most once), for baryviz::Tolerance
 //              (image/verdict.hpp):
