@@ -11,9 +11,15 @@
 //   * compute coverage or a fragment's depth (tile_raster.hpp: it passes the window depth in);
 //   * run the shader, or know about quads and helper lanes: a helper lane never gets here;
 //   * scissor, stencil, blending or multisampling: not implemented. They belong here, in GL's
-//     order -- scissor and stencil before the depth test in early_tests (stencil's fail and
-//     zfail operations write, which is why early_tests is not const), blending in write; a
-//     sample mask and a depth per sample would join FragmentSite.
+//     order: the scissor and stencil tests before the depth test in early_tests, blending in
+//     write; a sample mask and a depth per sample would join FragmentSite, the facing
+//     (for two-sided stencil) too. Two cautions for whoever adds them: a scissor rectangle is
+//     cheapest folded into TileGrid::scissor (bin.hpp), so nothing outside it is binned or
+//     visited; and stencil operations WRITE, also for fragments that fail (sfail, zfail), but
+//     under GL's default late-test rules a fragment the shader discards writes nothing -- so
+//     stencil updates must wait for the shader's verdict (in write, or a new step for failed
+//     fragments), and a failed fragment whose update is not KEEP must still be shaded when the
+//     shader may discard. early_tests is not const for that reason.
 //
 // Why the depth test is always early: the fragment shaders of this pipeline cannot write depth,
 // so testing before the shader gives the same pixels as GL's late test (nothing is written in
@@ -37,27 +43,30 @@ struct FragmentSite {
 };
 
 // The fragment operations of one draw on one framebuffer. One per raster task (a tile): it
-// holds references only, so making one costs nothing.
+// keeps the state it needs by value (one load, not two, after each colour store, which the
+// compiler must assume can alias anything).
 class FragmentOps {
 public:
-    FragmentOps(Framebuffer& fb, const RenderState& state) : fb_(fb), state_(state) {}
+    FragmentOps(Framebuffer& fb, const RenderState& state)
+        : fb_(fb), depth_test_(state.depth_test), depth_write_(state.depth_test != DepthTest::off && state.depth_write) {}
 
     // Whether any test runs before the shader; when not, every covered fragment passes and
     // tile_raster need not compute depth before interpolating.
-    bool early_tests_enabled() const { return state_.depth_test != DepthTest::off; }
+    bool early_tests_enabled() const { return depth_test_ != DepthTest::off; }
 
     // The early tests of one covered fragment (only called when early_tests_enabled()).
-    bool early_tests(const FragmentSite& s) { return depth_passes(state_.depth_test, s.z, fb_.depth(s.x, s.y)); }
+    bool early_tests(const FragmentSite& s) { return depth_passes(depth_test_, s.z, fb_.depth(s.x, s.y)); }
 
     // The writes of a fragment that passed the early tests and that the shader kept.
     void write(const FragmentSite& s, const glm::vec4& color) {
-        if (state_.depth_test != DepthTest::off && state_.depth_write) fb_.set_depth(s.x, s.y, s.z);
+        if (depth_write_) fb_.set_depth(s.x, s.y, s.z);
         fb_.write_color(s.x, s.y, color);
     }
 
 private:
     Framebuffer& fb_;
-    const RenderState& state_;
+    DepthTest depth_test_;
+    bool depth_write_;  // the depth test is on and depth writes are enabled
 };
 
 }  // namespace baryviz::detail

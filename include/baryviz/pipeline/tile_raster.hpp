@@ -69,39 +69,6 @@ float sample_depth(const SetupTriangle<V>& t, double lambda1, double lambda2) {
     return std::clamp(evaluate(t.z, lambda1, lambda2), 0.0f, 1.0f);
 }
 
-// Fills quad[lane], the fragment at pixel (px, py): barycentrics, varyings, built-ins.
-// `early_depth` is the lane's depth when the early tests computed it (`covered` and
-// `have_depth`); otherwise it is not read and the depth is interpolated here.
-template <class V>
-void set_up_fragment(const SetupTriangle<V>& t, int px, int py, int lane, bool covered, bool have_depth,
-                     float early_depth, std::array<Fragment<V>, kQuadLanes>& quad) {
-    constexpr std::size_t ns = smooth_count_v<V>;
-    constexpr std::size_t nn = float_count_v<typename V::NoPerspective>;
-    const SampleBarycentrics b = barycentrics_from_edges(edge_values_at_pixel(t.edges, px, py), t.inv_twice_area, t.inv_w);
-    Fragment<V>& f = quad[lane];
-    if constexpr (ns > 0) {
-        std::array<float, ns> values;
-        interpolate_attributes(t.attributes, b.perspective[1], b.perspective[2], values.data(), 0, ns);
-        std::memcpy(&f.smooth, values.data(), sizeof(values));
-    }
-    if constexpr (nn > 0) {
-        std::array<float, nn> values;
-        interpolate_attributes(t.attributes, b.screen[1], b.screen[2], values.data(), ns, nn);
-        std::memcpy(&f.noperspective, values.data(), sizeof(values));
-    }
-    f.flat = t.flat;
-    f.barycentric = glm::vec3(b.perspective[0], b.perspective[1], b.perspective[2]);
-    f.barycentric_noperspective = glm::vec3(b.screen[0], b.screen[1], b.screen[2]);
-    const float z = (covered && have_depth) ? early_depth : sample_depth(t, b.screen[1], b.screen[2]);
-    f.frag_coord = glm::vec4(static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f, z,
-                             static_cast<float>(b.inv_w));
-    f.front_facing = t.edges.counter_clockwise;
-    f.helper = !covered;
-    f.primitive_id = t.primitive_id;
-    f.lane = lane;
-    f.quad = quad.data();
-}
-
 // Shades the covered lanes (bits of `mask`) of the quad whose lane 0 is pixel (x, y).
 //
 // The early tests come first and need only the window depth, so a quad whose covered lanes
@@ -129,11 +96,39 @@ void shade_quad(const SetupTriangle<V>& t, int x, int y, unsigned mask, Fragment
         }
         if (passed == 0) return;
     }
-    // 2. Interpolation: every lane when the shader takes derivatives, else the ones it runs on.
+    // 2. Interpolation -- barycentrics, varyings, built-ins -- of every lane when the shader
+    //    takes derivatives, else of the lanes it runs on. (Written out here, not in a function
+    //    of its own: GCC does not inline one, and it costs 2.5% of a phong frame's instructions.)
+    constexpr std::size_t ns = smooth_count_v<V>;
+    constexpr std::size_t nn = float_count_v<typename V::NoPerspective>;
     for (int lane = 0; lane < kQuadLanes; ++lane) {
         if (!derivatives && !(passed & lane_bit(lane))) continue;
-        set_up_fragment(t, x + lane_dx(lane), y + lane_dy(lane), lane, (mask & lane_bit(lane)) != 0, early,
-                        depth[lane], quad);
+        const bool covered = (mask & lane_bit(lane)) != 0;
+        const int px = x + lane_dx(lane), py = y + lane_dy(lane);
+        const SampleBarycentrics b = barycentrics_from_edges(edge_values_at_pixel(t.edges, px, py), t.inv_twice_area, t.inv_w);
+        Fragment<V>& f = quad[lane];
+        if constexpr (ns > 0) {
+            std::array<float, ns> values;
+            interpolate_attributes(t.attributes, b.perspective[1], b.perspective[2], values.data(), 0, ns);
+            std::memcpy(&f.smooth, values.data(), sizeof(values));
+        }
+        if constexpr (nn > 0) {
+            std::array<float, nn> values;
+            interpolate_attributes(t.attributes, b.screen[1], b.screen[2], values.data(), ns, nn);
+            std::memcpy(&f.noperspective, values.data(), sizeof(values));
+        }
+        f.flat = t.flat;
+        f.barycentric = glm::vec3(b.perspective[0], b.perspective[1], b.perspective[2]);
+        f.barycentric_noperspective = glm::vec3(b.screen[0], b.screen[1], b.screen[2]);
+        // A covered lane's depth is the one the early tests used; any other lane's is computed here.
+        const float z = (covered && early) ? depth[lane] : sample_depth(t, b.screen[1], b.screen[2]);
+        f.frag_coord = glm::vec4(static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f, z,
+                                 static_cast<float>(b.inv_w));
+        f.front_facing = t.edges.counter_clockwise;
+        f.helper = !covered;
+        f.primitive_id = t.primitive_id;
+        f.lane = lane;
+        f.quad = quad.data();
     }
     // 3. The shader, and 4. the writes of the fragments it kept.
     for (int lane = 0; lane < kQuadLanes; ++lane) {
