@@ -1,7 +1,9 @@
 #include "baryviz/mesh/load.hpp"
 
+#include "baryviz/mesh/text_scan.hpp"
 #include "baryviz/mesh/weld.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/message.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -16,14 +18,14 @@ Mesh load_mesh(const std::string& path, const LoadOptions& options) {
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     Mesh mesh;
     if (ext == ".obj") {
-        mesh = load_obj(path);
+        mesh = load_obj(path, options.limits);
     } else if (ext == ".off") {
-        mesh = load_off(path);
+        mesh = load_off(path, options.limits);
     } else if (ext == ".ply") {
-        mesh = load_ply(path);
+        mesh = load_ply(path, options.limits);
     } else {
-        throw InputError(path + ": unknown mesh file extension '" + ext + "' (supported: " +
-                         supported_mesh_extensions() + ")");
+        throw InputError(text_scan::shown_path(path) + ": unknown mesh file extension " + quoted_text(ext, 64) +
+                         " (supported: " + supported_mesh_extensions() + ")");
     }
     if (options.weld) {
         weld_vertices(mesh);

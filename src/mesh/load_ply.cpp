@@ -2,9 +2,12 @@
 // baryviz needs: ASCII and binary little-endian bodies, the `vertex` element's x, y, z (and
 // nx, ny, nz) and the `face` element's vertex index list. Every other element and property is
 // read past and dropped. Header reference: http://paulbourke.net/dataformats/ply/
+// Work is bounded before the body is read: the elements the header declares must fit in the
+// bytes after it (load.hpp, "Limits"), and each value read consumes bytes of the body.
 #include "baryviz/mesh/load.hpp"
 #include "baryviz/mesh/text_scan.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/message.hpp"
 
 #include <bit>
 #include <cmath>
@@ -18,6 +21,7 @@ namespace baryviz {
 namespace {
 
 using text_scan::next_token;
+using text_scan::quote;
 
 enum class Type { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
 
@@ -63,32 +67,53 @@ std::size_t type_size(Type t) {
 
 bool is_integer_type(Type t) { return t != Type::float32 && t != Type::float64; }
 
+// Whether a value read as a double lies in the range of integer type t.
+bool in_integer_range(Type t, double v) {
+    switch (t) {
+        case Type::int8: return v >= -128.0 && v <= 127.0;
+        case Type::uint8: return v >= 0.0 && v <= 255.0;
+        case Type::int16: return v >= -32768.0 && v <= 32767.0;
+        case Type::uint16: return v >= 0.0 && v <= 65535.0;
+        case Type::int32: return v >= -2147483648.0 && v <= 2147483647.0;
+        case Type::uint32: return v >= 0.0 && v <= 4294967295.0;
+        case Type::float32: case Type::float64: return true;
+    }
+    return false;
+}
+
+// "NAME ITEM" of an element item, for messages (the name is the file's, made printable).
+std::string item_name(const Element& e, long long item) { return printable(e.name, 64) + " " + std::to_string(item); }
+
 // Reads the body's values one at a time, as doubles (every PLY integer type fits exactly).
 class ValueReader {
 public:
     virtual ~ValueReader() = default;
-    // Reads one value of type t; `what` names it for messages.
-    virtual double read(Type t, const std::string& what) = 0;
+    // Reads one value of type t, of item `item` of element e (named in messages).
+    virtual double read(Type t, const Element& e, long long item) = 0;
 };
 
 class AsciiReader final : public ValueReader {
 public:
     AsciiReader(const std::string& path, std::string_view body, std::size_t first_line)
         : path_(path), lines_(body), line_offset_(first_line) {}
-    double read(Type t, const std::string& what) override {
+    double read(Type t, const Element& e, long long item) override {
         for (;;) {
             const auto token = next_token(rest_);
             if (!token.empty()) {
                 const auto value = text_scan::parse_double(token);
                 const std::size_t line = line_offset_ + lines_.number();
-                if (!value) fail(path_, line, "malformed number '" + std::string(token) + "' in " + what);
-                if (is_integer_type(t) && (!std::isfinite(*value) || *value != std::floor(*value))) {
-                    fail(path_, line, "expected an integer for " + what + ", got '" + std::string(token) + "'");
+                if (!value) fail(path_, line, "malformed number " + quote(token) + " in " + item_name(e, item));
+                if (is_integer_type(t) &&
+                    (!std::isfinite(*value) || *value != std::floor(*value) || !in_integer_range(t, *value))) {
+                    fail(path_, line, "expected an integer of the property's type for " + item_name(e, item) + ", got " +
+                                          quote(token));
                 }
                 last_line_ = line;
                 return *value;
             }
-            if (!lines_.next(rest_)) throw InputError(path_ + ": unexpected end of file while reading " + what);
+            if (!lines_.next(rest_)) {
+                throw InputError(path_ + ": unexpected end of file while reading " + item_name(e, item));
+            }
         }
     }
     std::size_t line() const { return last_line_; }
@@ -103,9 +128,11 @@ private:
 class BinaryReader final : public ValueReader {
 public:
     BinaryReader(const std::string& path, std::string_view body) : path_(path), body_(body) {}
-    double read(Type t, const std::string& what) override {
+    double read(Type t, const Element& e, long long item) override {
         const auto size = type_size(t);
-        if (pos_ + size > body_.size()) throw InputError(path_ + ": unexpected end of file while reading " + what);
+        if (size > body_.size() - pos_) {
+            throw InputError(path_ + ": unexpected end of file while reading " + item_name(e, item));
+        }
         unsigned char b[8];
         std::memcpy(b, body_.data() + pos_, size);
         pos_ += size;
@@ -131,10 +158,19 @@ private:
     std::size_t pos_ = 0;
 };
 
+// The fewest body bytes one item of e can take: in binary the fixed-size properties (a list
+// counts its length field), in ASCII one byte per value; at least one byte in either.
+std::uint64_t min_item_bytes(const Element& e, bool ascii) {
+    std::uint64_t bytes = 0;
+    for (const auto& p : e.properties) bytes += ascii ? 1 : type_size(p.is_list ? p.count_type : p.type);
+    return bytes == 0 ? 1 : bytes;
+}
+
 }  // namespace
 
-Mesh load_ply(const std::string& path) {
-    const std::string text = text_scan::read_file(path);
+Mesh load_ply(const std::string& file, const LoadLimits& limits) {
+    const std::string text = text_scan::read_file(file, limits.max_file_bytes);
+    const std::string path = text_scan::shown_path(file);  // for messages
     text_scan::Lines lines(text);
     std::string_view line;
     if (!lines.next(line) || line != "ply") throw InputError(path + ":1: not a PLY file (first line must be 'ply')");
@@ -142,6 +178,12 @@ Mesh load_ply(const std::string& path) {
     bool ascii = false, have_format = false;
     std::vector<Element> elements;
     bool ended = false;
+    // A header line must not go on after what it declares ("element vertex 8 junk").
+    const auto end_of_line = [&](std::string_view rest, std::size_t number) {
+        if (const auto extra = next_token(rest); !extra.empty()) {
+            fail(path, number, "unexpected " + quote(extra) + " at the end of a header line");
+        }
+    };
     while (lines.next(line)) {
         const auto number = lines.number();
         std::string_view rest = line;
@@ -152,7 +194,9 @@ Mesh load_ply(const std::string& path) {
             if (format == "ascii") ascii = true;
             else if (format == "binary_little_endian") ascii = false;
             else if (format == "binary_big_endian") fail(path, number, "binary big-endian PLY is not supported (convert it to little-endian or ASCII)");
-            else fail(path, number, "unknown PLY format '" + std::string(format) + "'");
+            else fail(path, number, "unknown PLY format " + quote(format));
+            next_token(rest);  // the version, "1.0"
+            end_of_line(rest, number);
             have_format = true;
         } else if (keyword == "element") {
             Element e;
@@ -161,7 +205,16 @@ Mesh load_ply(const std::string& path) {
             if (e.name.empty() || !count || *count < 0 || *count > std::numeric_limits<std::uint32_t>::max()) {
                 fail(path, number, "malformed element line");
             }
+            end_of_line(rest, number);
             e.count = *count;
+            if (e.name == "vertex" && static_cast<std::uint64_t>(e.count) > limits.max_vertices) {
+                fail(path, number, "header declares " + std::to_string(e.count) + " vertices, more than " +
+                                       text_scan::limit_text(limits.max_vertices, "max_vertices"));
+            }
+            if (e.name == "face" && static_cast<std::uint64_t>(e.count) > limits.max_faces) {
+                fail(path, number, "header declares " + std::to_string(e.count) + " faces, more than " +
+                                       text_scan::limit_text(limits.max_faces, "max_faces"));
+            }
             elements.push_back(std::move(e));
         } else if (keyword == "property") {
             if (elements.empty()) fail(path, number, "property before any element");
@@ -174,20 +227,23 @@ Mesh load_ply(const std::string& path) {
                 }
                 type_name = next_token(rest);
             }
-            if (!parse_type(type_name, p.type)) fail(path, number, "unknown property type '" + std::string(type_name) + "'");
+            if (!parse_type(type_name, p.type)) fail(path, number, "unknown property type " + quote(type_name));
             p.name = std::string(next_token(rest));
             if (p.name.empty()) fail(path, number, "property without a name");
+            end_of_line(rest, number);
             elements.back().properties.push_back(std::move(p));
         } else if (keyword == "end_header") {
+            end_of_line(rest, number);
             ended = true;
             break;
         } else {
-            fail(path, number, "unknown header line '" + std::string(keyword) + "'");
+            fail(path, number, "unknown header line " + quote(keyword));
         }
     }
     if (!ended) throw InputError(path + ": header has no end_header line");
     if (!have_format) throw InputError(path + ": header has no format line");
     const std::size_t header_lines = lines.number();
+    const std::string_view body = std::string_view(text).substr(lines.offset());
 
     // Locate what we read.
     const Element* vertex = nullptr;
@@ -218,9 +274,24 @@ Mesh load_ply(const std::string& path) {
     if (pindices < 0) throw InputError(path + ": face element has no vertex_indices list");
     if (!is_integer_type(face->properties[pindices].type)) throw InputError(path + ": vertex_indices are not integers");
 
+    // Bound the work before any item is read: every item costs bytes of the body (a header may
+    // declare 4e9 items of an element without properties in a 250-byte file).
+    {
+        std::uint64_t left = body.size();
+        for (const auto& e : elements) {
+            const std::uint64_t each = min_item_bytes(e, ascii);
+            if (static_cast<std::uint64_t>(e.count) > left / each) {
+                throw InputError(path + ": element " + printable(e.name, 64) + " declares " + std::to_string(e.count) +
+                                 " items, more than the " + std::to_string(body.size()) +
+                                 " bytes after the header can hold (at least " + std::to_string(each) +
+                                 (each == 1 ? " byte" : " bytes") + " an item)");
+            }
+            left -= static_cast<std::uint64_t>(e.count) * each;
+        }
+    }
+
     std::unique_ptr<ValueReader> reader;
     AsciiReader* ascii_reader = nullptr;
-    const std::string_view body = std::string_view(text).substr(lines.offset());
     if (ascii) {
         auto r = std::make_unique<AsciiReader>(path, body, header_lines);
         ascii_reader = r.get();
@@ -230,50 +301,61 @@ Mesh load_ply(const std::string& path) {
     }
     // A message prefix naming the line (ASCII) or the element item (binary).
     auto where = [&](const Element& e, long long item) {
-        const std::string item_name = e.name + " " + std::to_string(item) + ": ";
-        if (ascii_reader) return path + ":" + std::to_string(ascii_reader->line()) + ": " + item_name;
-        return path + ": " + item_name;
+        const std::string name = item_name(e, item) + ": ";
+        if (ascii_reader) return path + ":" + std::to_string(ascii_reader->line()) + ": " + name;
+        return path + ": " + name;
     };
 
     Mesh mesh;
-    mesh.source = path;
+    mesh.source = file;
+    mesh.positions.reserve(static_cast<std::size_t>(vertex->count));
     std::vector<glm::dvec3> vertex_normals;
+    if (has_normals) vertex_normals.reserve(static_cast<std::size_t>(vertex->count));
     std::vector<double> values;
-    std::vector<std::uint32_t> polygon;
+    std::vector<std::uint64_t> polygon;
     for (const auto& e : elements) {
         const bool is_vertex = &e == vertex, is_face = &e == face;
         for (long long item = 0; item < e.count; ++item) {
-            const std::string what = e.name + " " + std::to_string(item);
             values.assign(e.properties.size(), 0.0);
             for (std::size_t pi = 0; pi < e.properties.size(); ++pi) {
                 const auto& p = e.properties[pi];
                 if (!p.is_list) {
-                    values[pi] = reader->read(p.type, what);
+                    values[pi] = reader->read(p.type, e, item);
                     continue;
                 }
-                const double n = reader->read(p.count_type, what);
+                const double n = reader->read(p.count_type, e, item);  // an integer in its type's range
                 if (n < 0) throw InputError(where(e, item) + "negative list length");
                 const bool indices = is_face && static_cast<int>(pi) == pindices;
                 if (indices) {
                     if (n < 3) throw InputError(where(e, item) + "face needs at least 3 vertices");
+                    if (n > static_cast<double>(limits.max_polygon_vertices)) {
+                        throw InputError(where(e, item) + "face has " + std::to_string(static_cast<long long>(n)) +
+                                         " vertices, more than " +
+                                         text_scan::limit_text(limits.max_polygon_vertices, "max_polygon_vertices"));
+                    }
+                    if (n - 2 > static_cast<double>(limits.max_triangles - mesh.triangles.size())) {
+                        throw InputError(where(e, item) + "more triangles than " +
+                                         text_scan::limit_text(limits.max_triangles, "max_triangles"));
+                    }
                     polygon.clear();
                 }
+                // Each value read takes bytes of the body, so a long list ends at the end of file.
                 for (long long k = 0; k < static_cast<long long>(n); ++k) {
-                    const double value = reader->read(p.type, what);
+                    const double value = reader->read(p.type, e, item);
                     if (!indices) continue;
                     if (value < 0 || value >= static_cast<double>(vertex->count)) {
                         throw InputError(where(e, item) + "vertex index " + std::to_string(static_cast<long long>(value)) +
                                          " out of range (file has " + std::to_string(vertex->count) + " vertices)");
                     }
-                    const auto index = static_cast<std::uint32_t>(value);
-                    for (auto earlier : polygon) {
-                        if (earlier == index) throw InputError(where(e, item) + "face repeats vertex " + std::to_string(index));
-                    }
-                    polygon.push_back(index);
+                    polygon.push_back(static_cast<std::uint64_t>(value));
                 }
                 if (indices) {
+                    if (const auto repeated = text_scan::repeated_vertex(polygon)) {
+                        throw InputError(where(e, item) + "face repeats vertex " + std::to_string(*repeated));
+                    }
                     for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
-                        mesh.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
+                        mesh.triangles.push_back({static_cast<std::uint32_t>(polygon[0]), static_cast<std::uint32_t>(polygon[k]),
+                                                  static_cast<std::uint32_t>(polygon[k + 1])});
                     }
                 }
             }
@@ -283,7 +365,13 @@ Mesh load_ply(const std::string& path) {
                     throw InputError(where(e, item) + "non-finite coordinate");
                 }
                 mesh.positions.push_back(p);
-                if (has_normals) vertex_normals.push_back({values[pnx], values[pny], values[pnz]});
+                if (has_normals) {
+                    const glm::dvec3 n{values[pnx], values[pny], values[pnz]};
+                    if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) {
+                        throw InputError(where(e, item) + "non-finite normal");
+                    }
+                    vertex_normals.push_back(n);
+                }
             }
         }
     }

@@ -1,6 +1,7 @@
 #include "baryviz/mesh/mesh.hpp"
 
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/message.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +28,7 @@ BoundingBox bounding_box(const Mesh& mesh) {
 }
 
 void validate_mesh(const Mesh& mesh) {
-    const std::string name = mesh.source.empty() ? std::string("mesh") : mesh.source;
+    const std::string name = mesh.source.empty() ? std::string("mesh") : printable(mesh.source, 4096);
     if (mesh.triangles.empty()) throw InputError(name + ": mesh has no faces");
     for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
         const auto& p = mesh.positions[v];

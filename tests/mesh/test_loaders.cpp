@@ -352,7 +352,12 @@ TEST_CASE("OBJ: v//n corners, a polygon, and welding that collapses a face") {
 
 TEST_CASE("OFF: a header that promises more vertices than the file holds") {
     ScratchDir dir("off");
-    const auto path = dir.write("liar.off", "OFF\n4000000000 1 0\n0 0 0\n");
-    CHECK(input_error([&] { load_mesh(path); }).find("unexpected end of file after 1 of 4000000000 vertices") !=
+    const auto path = dir.write("liar.off", "OFF\n99999999 1 0\n0 0 0\n");
+    CHECK(input_error([&] { load_mesh(path); }).find("unexpected end of file after 1 of 99999999 vertices") !=
           std::string::npos);
+    // Above LoadLimits::max_vertices the header alone is refused.
+    const auto huge = dir.write("huge.off", "OFF\n4000000000 1 0\n0 0 0\n");
+    CHECK(input_error([&] { load_mesh(huge); })
+              .find("huge.off:2: header declares 4000000000 vertices, more than the limit of 100000000 "
+                    "(LoadLimits::max_vertices)") != std::string::npos);
 }
