@@ -15,6 +15,7 @@
 #include "baryviz/image/report_json.hpp"
 #include "baryviz/image/verdict.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -35,11 +36,6 @@ std::string format(const char* pattern, ...) {
     return buffer;
 }
 
-std::string number(double v) { return format("%g", v); }
-
-std::string pixel_text(const std::array<double, 4>& p) {
-    return format("(%g,%g,%g,%g)", p[0], p[1], p[2], p[3]);
-}
 
 std::string size_text(const AnyImage& image) {
     return std::to_string(image_width(image)) + "x" + std::to_string(image_height(image));
@@ -48,7 +44,7 @@ std::string size_text(const AnyImage& image) {
 // A histogram bucket's label: "1", "3-4" for integer levels (the bucket (2,4] holds 3 and 4),
 // "(1e-07,1e-06]" for float differences.
 std::string bucket_label(const DifferenceBucket& b, ChannelFormat f) {
-    if (f == ChannelFormat::float32) return format("(%g,%g]", b.low, b.high);
+    if (f == ChannelFormat::float32) return std::string("(").append(number_text(b.low)).append(",").append(number_text(b.high)).append("]");
     const long long low = static_cast<long long>(b.low) + 1, high = static_cast<long long>(b.high);
     return low == high ? format("%lld", low) : format("%lld-%lld", low, high);
 }
@@ -105,13 +101,13 @@ void print_report(std::ostream& out, const Verdict& v, const Tolerance& t, const
                   static_cast<unsigned long long>(r.differing_pixels), static_cast<unsigned long long>(r.pixel_count),
                   100.0 * r.differing_share());
     out << "max abs diff: ";
-    for (int c = 0; c < 4; ++c) out << " " << kChannels[c] << " " << number(r.max_abs_difference[c]);
+    for (int c = 0; c < 4; ++c) out << " " << kChannels[c] << " " << number_text(r.max_abs_difference[c]);
     out << "\nmean abs diff:";
     const bool is_float = r.format == ChannelFormat::float32;
     for (int c = 0; c < 4; ++c) out << format(is_float ? " %s %.6g" : " %s %.4f", kChannels[c], r.mean_abs_difference[c]);
     if (is_float) {
         out << "\nmax relative diff:";
-        for (int c = 0; c < 4; ++c) out << " " << kChannels[c] << " " << number(r.max_relative_difference[c]);
+        for (int c = 0; c < 4; ++c) out << " " << kChannels[c] << " " << number_text(r.max_relative_difference[c]);
         out << "\nmax ULP diff:";
         for (int c = 0; c < 4; ++c) {
             out << " " << kChannels[c] << " " << static_cast<unsigned long long>(r.max_ulp_difference[c]);
@@ -137,8 +133,8 @@ void print_report(std::ostream& out, const Verdict& v, const Tolerance& t, const
     if (!r.first_differing_pixels.empty()) {
         out << format("first %zu differing pixels (x, row from top):\n", r.first_differing_pixels.size());
         for (const DifferingPixel& p : r.first_differing_pixels) {
-            out << format("  (%d, %d): A %s B %s max diff %s%s\n", p.x, p.row, pixel_text(p.a).c_str(),
-                          pixel_text(p.b).c_str(), number(p.max_difference).c_str(),
+            out << format("  (%d, %d): A (%s) B (%s) max diff %s%s\n", p.x, p.row, pixel_text(p.a, r.format).c_str(),
+                          pixel_text(p.b, r.format).c_str(), number_text(p.max_difference).c_str(),
                           p.explained_by_position ? " (explained by position)" : "");
         }
     }

@@ -11,6 +11,7 @@
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/testing/golden.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/number_text.hpp"
 #include "baryviz/vis/mesh_geometry.hpp"
 #include "baryviz/vis/scene.hpp"
 
@@ -98,28 +99,6 @@ ArgParser parse_golden_command(const std::string& command, const std::string& di
     return parse_render_command(words);
 }
 
-// A number as a person reads it: 2, 0.5, 1e-05.
-template <class T>
-std::string number(T value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", static_cast<double>(value));
-    return buffer;
-}
-
-// A channel value: levels as integers, a float image's value as the shortest text that reads
-// back as the same float.
-std::string value(double v, ChannelFormat format) {
-    if (format != ChannelFormat::float32) return number(v);
-    char buffer[32];
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(v));
-    return ec == std::errc() ? std::string(buffer, end) : number(v);
-}
-
-template <class Pixel>
-std::string rgba(const Pixel& p, ChannelFormat format) {
-    return value(p[0], format) + "," + value(p[1], format) + "," + value(p[2], format) + "," + value(p[3], format);
-}
-
 std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
 std::string images_text(const testing::GoldenResult& r, const std::string& output_dir) {
@@ -136,17 +115,14 @@ std::string images_text(const testing::GoldenResult& r, const std::string& outpu
 std::string comparison_text(const testing::GoldenResult& r, const Tolerance& t) {
     const CompareResult& c = r.verdict->comparison;
     const auto max_difference = *std::max_element(c.max_abs_difference.begin(), c.max_abs_difference.end());
-    std::string thresholds = number(t.threshold);
-    if (t.relative_threshold > 0) thresholds += ", relative " + number(t.relative_threshold);
-    if (t.ulp_threshold > 0) thresholds += ", " + number(t.ulp_threshold) + " ULP";
-    std::string s = std::to_string(c.differing_pixels) + " of " + std::to_string(c.pixel_count) + " pixels differ (threshold " +
-                    thresholds + "), " + std::to_string(c.unexplained_pixels) + " not explained by position " +
-                    number(t.position_tolerance) + ", " + std::to_string(r.verdict->allowed) +
-                    " allowed; max channel difference " + number(max_difference);
+    std::string s = std::to_string(c.differing_pixels) + " of " + std::to_string(c.pixel_count) + " pixels differ (" +
+                    describe_thresholds(t) + "), " + std::to_string(c.unexplained_pixels) + " not explained by P=" +
+                    std::to_string(t.position_tolerance) + ", " + std::to_string(r.verdict->allowed) +
+                    " allowed; max channel difference " + number_text(max_difference);
     if (!c.first_differing_pixels.empty()) {
         const auto& p = c.first_differing_pixels.front();
-        s += "; first at (" + std::to_string(p.x) + "," + std::to_string(p.row) + "): expected " + rgba(p.a, c.format) +
-             ", actual " + rgba(p.b, c.format);
+        s += "; first at (" + std::to_string(p.x) + "," + std::to_string(p.row) + "): expected " + pixel_text(p.a, c.format) +
+             ", actual " + pixel_text(p.b, c.format);
     }
     return s;
 }

@@ -5,6 +5,7 @@
 #include "baryviz/image/compare.hpp"
 
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/number_text.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -168,12 +169,6 @@ void check_inputs(const RgbaImage<Channel>& a, const RgbaImage<Channel>& b, cons
     }
 }
 
-std::string number(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", value);
-    return buffer;
-}
-
 template <class Channel>
 CompareResult compare_typed(const RgbaImage<Channel>& a, const RgbaImage<Channel>& b, const CompareOptions& options) {
     using Rules = typename RulesOf<Channel>::type;
@@ -279,17 +274,27 @@ CompareResult compare_typed(const RgbaImage<Channel>& a, const RgbaImage<Channel
 
 }  // namespace
 
+std::string channel_value_text(double value, ChannelFormat format) {
+    return format == ChannelFormat::float32 ? float_text(static_cast<float>(value)) : number_text(value);
+}
+
+std::string pixel_text(const std::array<double, 4>& p, ChannelFormat format) {
+    std::string text = channel_value_text(p[0], format);
+    for (int c = 1; c < 4; ++c) text.append(",").append(channel_value_text(p[c], format));
+    return text;
+}
+
 std::string compare_options_problem(const CompareOptions& options, ChannelFormat format) {
     const std::string name(channel_format_name(format));
     const bool is_float = format == ChannelFormat::float32;
     const double max_level = format == ChannelFormat::unorm8 ? 255.0 : 65535.0;
-    if (!(options.threshold >= 0.0)) return "threshold " + number(options.threshold) + " is not a number >= 0";
+    if (!(options.threshold >= 0.0)) return "threshold " + number_text(options.threshold) + " is not a number >= 0";
     if (!is_float && options.threshold > max_level) {
-        return "threshold " + number(options.threshold) + " is not in 0.." + number(max_level) + " for " + name +
+        return "threshold " + number_text(options.threshold) + " is not in 0.." + number_text(max_level) + " for " + name +
                " images";
     }
     if (!(options.relative_threshold >= 0.0)) {
-        return "relative threshold " + number(options.relative_threshold) + " is not a number >= 0";
+        return "relative threshold " + number_text(options.relative_threshold) + " is not a number >= 0";
     }
     if (!is_float && (options.relative_threshold != 0.0 || options.ulp_threshold != 0)) {
         return "relative and ULP thresholds apply to float images only, not " + name + " ones";

@@ -2,6 +2,7 @@
 #include "baryviz/image/verdict.hpp"
 
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/number_text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -36,28 +37,22 @@ Verdict judge_typed(const Image& reference, const Image& image, const Tolerance&
     return v;
 }
 
-std::string number(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", value);
-    return buffer;
-}
-
 }  // namespace
 
 std::string tolerance_problem(const Tolerance& t, ChannelFormat format) {
     if (std::string problem = compare_options_problem(compare_options(t), format); !problem.empty()) return problem;
     if (!(t.max_outlier_percent >= 0.0 && t.max_outlier_percent <= 100.0)) {
-        return "outlier share " + number(t.max_outlier_percent) + "% is not in 0..100%";
+        return "outlier share " + number_text(t.max_outlier_percent) + "% is not in 0..100%";
     }
     if (!(t.outliers_per_100px >= 0.0 && std::isfinite(t.outliers_per_100px))) {
-        return "outliers per 100 px " + number(t.outliers_per_100px) + " is not a finite number >= 0";
+        return "outliers per 100 px " + number_text(t.outliers_per_100px) + " is not a finite number >= 0";
     }
     return {};
 }
 
 std::string describe_thresholds(const Tolerance& t) {
-    std::string s = "T=" + number(t.threshold);
-    if (t.relative_threshold != 0.0) s += ", relative " + number(t.relative_threshold);
+    std::string s = "T=" + number_text(t.threshold);
+    if (t.relative_threshold != 0.0) s += ", relative " + number_text(t.relative_threshold);
     if (t.ulp_threshold != 0) s += ", " + std::to_string(t.ulp_threshold) + " ULP";
     return s;
 }
@@ -66,8 +61,8 @@ std::string describe_budget(const Tolerance& t) {
     std::string s;
     const auto part = [&s](const std::string& text) { s += (s.empty() ? "" : " + ") + text; };
     if (t.max_outlier_pixels != 0) part(std::to_string(t.max_outlier_pixels) + " pixels");
-    if (t.max_outlier_percent != 0.0) part(number(t.max_outlier_percent) + "% of the area");
-    if (t.outliers_per_100px != 0.0) part(number(t.outliers_per_100px) + " per 100 px of width + height");
+    if (t.max_outlier_percent != 0.0) part(number_text(t.max_outlier_percent) + "% of the area");
+    if (t.outliers_per_100px != 0.0) part(number_text(t.outliers_per_100px) + " per 100 px of width + height");
     return s.empty() ? "none" : s;
 }
 

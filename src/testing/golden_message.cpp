@@ -1,6 +1,8 @@
 // GoldenResult::message(): one paragraph a person can act on from a CI log alone.
 #include "baryviz/testing/golden.hpp"
 
+#include "baryviz/util/number_text.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
@@ -13,24 +15,6 @@ constexpr std::size_t kListedPixels = 5;
 
 std::string size_text(int width, int height) { return std::to_string(width) + "x" + std::to_string(height); }
 
-std::string number(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%g", value);
-    return buffer;
-}
-
-// A channel value: levels as integers; a float image's value as the shortest text that reads back
-// as the same float (so that values a few ULP apart print differently).
-std::string value(double v, ChannelFormat format) {
-    if (format != ChannelFormat::float32) return number(v);
-    char buffer[32];
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, static_cast<float>(v));
-    return ec == std::errc() ? std::string(buffer, end) : number(v);
-}
-
-std::string rgba(const std::array<double, 4>& p, ChannelFormat format) {
-    return value(p[0], format) + "," + value(p[1], format) + "," + value(p[2], format) + "," + value(p[3], format);
-}
 
 // "D of N pixels differ by more than T=..., U of them ..., A allowed (...)".
 std::string counts(const Verdict& v, const Tolerance& t) {
@@ -38,7 +22,7 @@ std::string counts(const Verdict& v, const Tolerance& t) {
     const double max_difference = *std::max_element(c.max_abs_difference.begin(), c.max_abs_difference.end());
     std::string s = std::to_string(c.differing_pixels) + " of " + std::to_string(c.pixel_count) +
                     " pixels differ by more than " + describe_thresholds(t) + " (max channel difference " +
-                    number(max_difference) + "), " + std::to_string(c.unexplained_pixels) +
+                    number_text(max_difference) + "), " + std::to_string(c.unexplained_pixels) +
                     " of them not explained by a position tolerance of P=" + std::to_string(t.position_tolerance) +
                     " px, " + std::to_string(v.allowed) + " allowed (outlier budget " + describe_budget(t) + ")";
     if (!t.reason.empty()) s += "; tolerance: " + std::string(t.reason);
@@ -52,7 +36,7 @@ std::string first_pixels(const CompareResult& c) {
     for (std::size_t i = 0; i < n; ++i) {
         const DifferingPixel& p = c.first_differing_pixels[i];
         s += std::string(i == 0 ? " " : "; ") + "(" + std::to_string(p.x) + "," + std::to_string(p.row) + ") " +
-             rgba(p.a, c.format) + " -> " + rgba(p.b, c.format);
+             pixel_text(p.a, c.format) + " -> " + pixel_text(p.b, c.format);
         if (p.explained_by_position) s += " (explained by position)";
     }
     return s + ".";

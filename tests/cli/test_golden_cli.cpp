@@ -132,7 +132,7 @@ TEST_CASE("golden cli: a wrong golden fails with one line, the right count and i
     CAPTURE(run.output);
     CHECK(run.status == 1);
     CHECK(count_of(run.output, "FAIL ") == 1);
-    CHECK(contains(run.output, "ok   ico\nFAIL oct: 1 of 1024 pixels differ (threshold 0), 1 not explained by position 0, 0 "
+    CHECK(contains(run.output, "ok   ico\nFAIL oct: 1 of 1024 pixels differ (T=0), 1 not explained by P=0, 0 "
                                "allowed; max channel difference 40; first at (16,16): expected "));
     CHECK(contains(run.output, "images in " + g.out + "/oct.{actual,expected,diff}.png\n"));
     CHECK(lines_of(run.output).back() == "golden check: 1 of 2 cases failed");
@@ -424,7 +424,7 @@ TEST_CASE("golden cli: a PFM case via --actual passes, and a wrong one fails wit
     CAPTURE(run.output);
     CHECK(run.status == 1);
     CHECK(count_of(run.output, "FAIL ") == 1);
-    CHECK(contains(run.output, "ok   ico\nFAIL hdr: 1 of 1024 pixels differ (threshold 1e-06), 1 not explained by position 0"));
+    CHECK(contains(run.output, "ok   ico\nFAIL hdr: 1 of 1024 pixels differ (T=1e-06), 1 not explained by P=0"));
     CHECK(contains(run.output, "images in " + g.out + "/hdr.{actual,expected}.pfm and " + g.out + "/hdr.diff.png\nok   deep\n"));
     CHECK(lines_of(run.output).back() == "golden check: 1 of 3 cases failed");
     CHECK(std::get<ImageRGBA32F>(baryviz::read_image(g.out + "/hdr.actual.pfm")).pixels == image.pixels);
@@ -454,7 +454,7 @@ TEST_CASE("golden cli: a 16-bit golden one level off fails at exact and passes a
     Run run = g.run("check");
     CAPTURE(run.output);
     CHECK(run.status == 1);
-    CHECK(contains(run.output, "FAIL deep: 1 of 1024 pixels differ (threshold 0), 1 not explained by position 0, 0 allowed; "
+    CHECK(contains(run.output, "FAIL deep: 1 of 1024 pixels differ (T=0), 1 not explained by P=0, 0 allowed; "
                                "max channel difference 1"));
     manifest.replace(manifest.find("deep\tdeep.png\texact\t"), 19, "deep\tdeep.png\tthreshold=1");
     write_text(g.dir + "/manifest.tsv", manifest);

@@ -125,6 +125,12 @@ struct CompareResult {
     ImageRGBA8 error_mask;
 };
 
+// A channel value of a DifferingPixel for messages: levels as integers ("4660"), a float
+// image's value as the shortest text that reads back as the same float ("0.43321815"); and a
+// pixel's four as "R,G,B,A".
+std::string channel_value_text(double value, ChannelFormat format);
+std::string pixel_text(const std::array<double, 4>& pixel, ChannelFormat format);
+
 // Why `options` cannot be used to compare images of `format`, in a few words ("threshold 256 is
 // not in 0..255 for 8-bit images"), or empty when they can.
 std::string compare_options_problem(const CompareOptions& options, ChannelFormat format);
