@@ -33,6 +33,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID MATCH
   set_source_files_properties(pipeline/contracted_draw.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-mfma;-O2")
   target_compile_definitions(baryviz_tests_pipeline PRIVATE BARYVIZ_TEST_CONTRACTED_DRAW=1)
 endif()
+baryviz_add_test_part(util baryviz_util)
 baryviz_add_test_part(image baryviz_image)
 baryviz_add_test_part(mesh baryviz_mesh)
 baryviz_add_test_part(geometry baryviz_mesh)
