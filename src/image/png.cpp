@@ -8,6 +8,7 @@
 
 #include "baryviz/util/atomic_file.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/message.hpp"
 
 #include <png.h>
 #include <stb_image.h>
@@ -16,16 +17,20 @@
 
 #include <array>
 #include <climits>
+#include <cstdlib>
 #include <csetjmp>
+#include <initializer_list>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <string_view>
+#include <vector>
 
 namespace baryviz {
 namespace {
 
-using detail::quoted;
+// Names in messages: printable (control bytes as \xNN) and capped (util/message.hpp).
+std::string quoted(const std::string& name) { return quoted_text(name); }
 using detail::size_text;
 
 constexpr std::uint8_t kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
@@ -74,6 +79,44 @@ void check_chunks(const std::vector<std::uint8_t>& bytes, const std::string& nam
     }
 }
 
+// stb_image's failure reasons are terse internal strings ("outofmem", "bad png sig", even "no
+// SOI", a JPEG one, left over from its format probing): said here as what they mean for a PNG.
+std::string stb_failure_message(const std::string& name) {
+    const char* raw = stbi_failure_reason();
+    const std::string reason = raw != nullptr ? raw : "";
+    const std::string file = quoted(name);
+    const auto is = [&](std::initializer_list<const char*> list) {
+        for (const char* r : list) {
+            if (reason == r) return true;
+        }
+        return false;
+    };
+    if (is({"outofmem"})) return file + " is too large to decode (out of memory)";
+    if (is({"too large"})) return file + " is too large to decode";
+    if (is({"bad png sig", "no SOI", "unknown image type", "not PNG"})) {
+        return file + " is not a PNG file stb_image can read (unrecognised header)";
+    }
+    if (is({"first not IHDR", "multiple IHDR", "bad IHDR len", "1/2/4/8/16-bit only", "bad ctype", "bad comp method",
+            "bad filter method", "bad interlace method", "0-pixel image", "invalid width"})) {
+        return file + ": corrupt PNG (invalid IHDR header: " + reason + ")";
+    }
+    if (is({"invalid PLTE", "no PLTE", "tRNS after IDAT", "tRNS before PLTE", "bad tRNS len", "tRNS with alpha"})) {
+        return file + ": corrupt PNG (invalid palette or transparency chunk: " + reason + ")";
+    }
+    if (is({"no IDAT", "outofdata", "not enough pixels", "read past buffer", "output buffer limit"})) {
+        return file + ": corrupt PNG (image data too short for the header's size: " + reason + ")";
+    }
+    if (is({"invalid filter"})) return file + ": corrupt PNG (invalid row filter type)";
+    if (is({"bad zlib header", "no preset dict", "bad compression", "bad codelengths", "bad sizes", "bad huffman code",
+            "bad dist", "zlib corrupt", "unexpected end", "bad block type"})) {
+        return file + ": corrupt PNG (invalid compressed image data: " + reason + ")";
+    }
+    if (reason.size() > 4 && reason.compare(4, std::string::npos, " PNG chunk not known") == 0) {
+        return file + ": unsupported PNG (unknown critical chunk " + quoted_text(reason.substr(0, 4)) + ")";
+    }
+    return file + ": corrupt PNG (stb_image: " + printable(reason) + ")";
+}
+
 struct StbFree {
     void operator()(unsigned char* p) const { stbi_image_free(p); }
 };
@@ -87,6 +130,96 @@ void append_to_vector(void* context, void* data, int size) {
     out->insert(out->end(), bytes, bytes + size);
 }
 
+// stb_image maps a palette index past the PLTE chunk's last entry to whatever its uninitialised
+// palette array holds (stb_image 2.27: `stbi_uc palette[1024]` on the stack, never cleared), so
+// such a file would decode to undefined pixels. For a palette image the image data is inflated
+// and unfiltered here and every index checked first; the file is refused when one is out of
+// range. Data that does not inflate or unfilter cleanly is left to stb_image, which reports it.
+void check_palette_indices(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+    if (bytes.size() < 33 || bytes[25] != 3) return;  // not a palette image (IHDR is checked already)
+    const std::uint32_t width = be32(bytes.data() + 16), height = be32(bytes.data() + 20);
+    const int depth = bytes[24];
+    const bool interlaced = bytes[28] == 1;
+    if (!detail::image_size_is_sane(width, height) || (depth != 1 && depth != 2 && depth != 4 && depth != 8)) return;
+    std::size_t entries = 0;
+    std::vector<std::uint8_t> compressed;
+    for (std::size_t pos = sizeof kPngSignature; bytes.size() - pos >= 12;) {
+        const std::uint32_t length = be32(bytes.data() + pos);
+        const std::uint8_t* type = bytes.data() + pos + 4;
+        if (std::memcmp(type, "PLTE", 4) == 0) entries = length / 3;
+        if (std::memcmp(type, "IDAT", 4) == 0) compressed.insert(compressed.end(), type + 4, type + 4 + length);
+        if (std::memcmp(type, "IEND", 4) == 0) break;
+        pos += 12 + std::size_t{length};
+    }
+    if (entries == 0 || entries >= (std::size_t{1} << depth)) return;  // no PLTE (stb says so), or every index fits
+    // The passes: the whole image, or Adam7's seven sub-images.
+    struct Pass {
+        std::uint32_t x0, y0, dx, dy;
+    };
+    static constexpr Pass kWhole[] = {{0, 0, 1, 1}};
+    static constexpr Pass kAdam7[] = {{0, 0, 8, 8}, {4, 0, 8, 8}, {0, 4, 4, 8}, {2, 0, 4, 4},
+                                      {0, 2, 2, 4}, {1, 0, 2, 2}, {0, 1, 1, 2}};
+    const Pass* passes = interlaced ? kAdam7 : kWhole;
+    const int pass_count = interlaced ? 7 : 1;
+    std::size_t expected = 0;
+    for (int i = 0; i < pass_count; ++i) {
+        const std::size_t w = (width - passes[i].x0 + passes[i].dx - 1) / passes[i].dx;
+        const std::size_t h = (height - passes[i].y0 + passes[i].dy - 1) / passes[i].dy;
+        if (w > 0 && h > 0) expected += h * (1 + (w * static_cast<std::size_t>(depth) + 7) / 8);
+    }
+    std::vector<std::uint8_t> raw(expected);
+    z_stream z{};
+    if (inflateInit(&z) != Z_OK) return;
+    z.next_in = compressed.data();
+    z.avail_in = static_cast<uInt>(compressed.size());
+    z.next_out = raw.data();
+    z.avail_out = static_cast<uInt>(raw.size());
+    const int status = inflate(&z, Z_FINISH);
+    const bool complete = z.avail_out == 0 && (status == Z_STREAM_END || status == Z_OK || status == Z_BUF_ERROR);
+    inflateEnd(&z);
+    if (!complete) return;
+    std::size_t at = 0;
+    for (int i = 0; i < pass_count; ++i) {
+        const std::size_t w = (width - passes[i].x0 + passes[i].dx - 1) / passes[i].dx;
+        const std::size_t h = (height - passes[i].y0 + passes[i].dy - 1) / passes[i].dy;
+        if (w == 0 || h == 0) continue;
+        const std::size_t row_bytes = (w * static_cast<std::size_t>(depth) + 7) / 8;
+        std::vector<std::uint8_t> prior(row_bytes, 0), row(row_bytes);
+        for (std::size_t y = 0; y < h; ++y, at += 1 + row_bytes) {
+            const std::uint8_t filter = raw[at];
+            const std::uint8_t* in = raw.data() + at + 1;
+            for (std::size_t k = 0; k < row_bytes; ++k) {  // a filter unit of 1 byte (bit depth <= 8)
+                const int a = k > 0 ? row[k - 1] : 0, b = prior[k], c = k > 0 ? prior[k - 1] : 0;
+                int predictor = 0;
+                switch (filter) {
+                    case 0: predictor = 0; break;
+                    case 1: predictor = a; break;
+                    case 2: predictor = b; break;
+                    case 3: predictor = (a + b) / 2; break;
+                    case 4: {
+                        const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
+                        predictor = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+                        break;
+                    }
+                    default: return;  // stb_image reports the invalid filter
+                }
+                row[k] = static_cast<std::uint8_t>(in[k] + predictor);
+            }
+            for (std::size_t x = 0; x < w; ++x) {
+                const std::size_t bit = x * static_cast<std::size_t>(depth);
+                const unsigned index = (row[bit / 8] >> (8 - depth - bit % 8)) & ((1u << depth) - 1);
+                if (index >= entries) {
+                    throw InputError(quoted(name) + ": corrupt PNG (palette index " + std::to_string(index) +
+                                     " at pixel (" + std::to_string(passes[i].x0 + x * passes[i].dx) + ", " +
+                                     std::to_string(passes[i].y0 + y * passes[i].dy) + ") is past the palette's " +
+                                     std::to_string(entries) + " entries)");
+                }
+            }
+            prior.swap(row);
+        }
+    }
+}
+
 // The checks both decoders make before stb_image sees the bytes: signature, chunks, size.
 void check_png(const std::vector<std::uint8_t>& bytes, const std::string& name) {
     if (bytes.size() < sizeof kPngSignature || std::memcmp(bytes.data(), kPngSignature, sizeof kPngSignature) != 0) {
@@ -98,11 +231,12 @@ void check_png(const std::vector<std::uint8_t>& bytes, const std::string& name) 
     check_chunks(bytes, name);
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels)) {
-        throw InputError(quoted(name) + ": corrupt PNG (" + stbi_failure_reason() + ")");
+        throw InputError(stb_failure_message(name));
     }
     if (!detail::image_size_is_sane(width, height)) {
         throw InputError(quoted(name) + ": " + detail::size_out_of_range(width, height));
     }
+    check_palette_indices(bytes, name);
     // Row 0 of the PNG stays row 0 of the image, whatever another caller set globally.
     stbi_set_flip_vertically_on_load_thread(0);
 }
@@ -115,7 +249,7 @@ ImageRGBA8 decode_png(const std::vector<std::uint8_t>& bytes, const std::string&
     std::unique_ptr<unsigned char, StbFree> decoded(
         stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4));
     if (!decoded) {
-        throw InputError(quoted(name) + ": corrupt or truncated PNG (" + stbi_failure_reason() + ")");
+        throw InputError(stb_failure_message(name));
     }
     ImageRGBA8 image(width, height);
     std::memcpy(image.pixels.data(), decoded.get(), image.pixels.size());
@@ -162,7 +296,7 @@ ImageRGBA16 decode_png16(const std::vector<std::uint8_t>& bytes, const std::stri
     std::unique_ptr<stbi_us, StbFree16> decoded(
         stbi_load_16_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4));
     if (!decoded) {
-        throw InputError(quoted(name) + ": corrupt or truncated PNG (" + stbi_failure_reason() + ")");
+        throw InputError(stb_failure_message(name));
     }
     ImageRGBA16 image(width, height);
     std::memcpy(image.pixels.data(), decoded.get(), image.pixels.size() * sizeof(std::uint16_t));
