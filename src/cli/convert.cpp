@@ -15,6 +15,7 @@
 
 #include "baryviz/util/atomic_file.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/message.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -108,7 +109,9 @@ int run_convert(int argc, char** argv) {
     if (ext == ".ply") writer = write_ply;
     if (ext == ".obj") writer = write_obj;
     if (ext == ".off") writer = write_off;
-    if (!writer) throw InputError("convert: cannot write '" + out + "': unknown extension (use .ply, .obj or .off)");
+    if (!writer) throw InputError("convert: cannot write " + quoted_text(out) + ": unknown extension (use .ply, .obj or .off)");
+    check_output_file("-o", out);                          // before the mesh is read or built
+    refuse_output_onto_inputs("-o", out, mesh_input_files(p));  // convert mesh.obj -o mesh.obj
 
     Mesh mesh = mesh_from_arguments(p);
     if (p.has("--flip")) flip_orientation(mesh);

@@ -87,6 +87,10 @@ int run_curvature(int argc, char** argv) {
     if (per == "edge" && options.mean_method == MeanCurvatureMethod::cotan) {
         throw InputError("curvature: per-edge values come from dihedral angles; --method cotan is per vertex only");
     }
+    if (p.has("-o")) {  // before the mesh is read: curvature mesh.obj -o mesh.obj fails at once
+        check_output_file("-o", p.get("-o"));
+        refuse_output_onto_inputs("-o", p.get("-o"), mesh_input_files(p));
+    }
 
     Mesh mesh = mesh_from_arguments(p);
     if (p.has("--flip")) flip_orientation(mesh);

@@ -14,6 +14,7 @@
 #include "baryviz/mesh/topology.hpp"
 #include "baryviz/util/atomic_file.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/message.hpp"
 #include "baryviz/vis/average_to_vertices.hpp"
 #include "baryviz/vis/builtin_data.hpp"
 #include "baryviz/vis/scene.hpp"
@@ -172,7 +173,7 @@ std::vector<GalleryMesh> folder_meshes(const std::string& folder, int threads) {
         const std::string ext = entry.path().extension().string();
         if (entry.is_regular_file() && (ext == ".obj" || ext == ".off" || ext == ".ply")) files.push_back(entry.path());
     }
-    if (error) throw InputError("--meshes: cannot list '" + folder + "': " + error.message());
+    if (error) throw InputError("--meshes: cannot list " + quoted_text(folder) + ": " + error.message());
     std::sort(files.begin(), files.end());
     std::vector<GalleryMesh> out;
     for (const fs::path& file : files) {
@@ -212,15 +213,33 @@ int run_gallery(int argc, char** argv) {
     const int size = static_cast<int>(p.get_int("--size", 16, 4096));
     const int threads = static_cast<int>(p.get_int("--threads", 0, 1024));
 
+    std::error_code error;
+    if (out.empty()) throw InputError("-o: empty folder name");
+    if (fs::exists(out, error) && !fs::is_directory(out, error)) {
+        throw InputError("-o: cannot create folder " + quoted_text(out) + ": a file of that name exists");
+    }
+    if (p.has("--meshes") && !fs::is_directory(p.get("--meshes"), error)) {
+        throw InputError("--meshes: " + quoted_text(p.get("--meshes")) + " is not a folder");
+    }
     std::vector<GalleryMesh> meshes = builtin_meshes(threads);
     if (p.has("--meshes")) {
         for (GalleryMesh& m : folder_meshes(p.get("--meshes"), threads)) meshes.push_back(std::move(m));
     }
-    std::error_code error;
     fs::create_directories(out, error);
-    if (error) throw InputError("-o: cannot create '" + out + "': " + error.message());
+    if (error) throw InputError("-o: cannot create " + quoted_text(out) + ": " + error.message());
 
     const std::vector<Shot> shots = gallery_shots();
+    // Every file the gallery writes, checked before the first is: a directory or FIFO where an
+    // image or index.html goes fails now, not after a hundred images.
+    for (const GalleryMesh& gm : meshes) {
+        const fs::path folder = fs::path(out) / gm.slug;
+        if (fs::exists(folder, error) && !fs::is_directory(folder, error)) {
+            throw InputError("-o: cannot create folder " + quoted_text(folder.string()) + ": a file of that name exists");
+        }
+        if (!fs::is_directory(folder, error)) continue;
+        for (const Shot& shot : shots) check_output_file("-o", (folder / (shot.key + ".png")).string());
+    }
+    check_output_file("-o", (fs::path(out) / "index.html").string());
     const std::size_t total = meshes.size() * shots.size();
     std::size_t done = 0;
     const auto start = std::chrono::steady_clock::now();
@@ -230,7 +249,7 @@ int run_gallery(int argc, char** argv) {
         const GalleryMesh& gm = meshes[mi];
         const vis::MeshGeometry geometry = vis::build_mesh_geometry(gm.mesh, threads);
         fs::create_directories(fs::path(out) / gm.slug, error);
-        if (error) throw InputError("-o: cannot create '" + (fs::path(out) / gm.slug).string() + "': " + error.message());
+        if (error) throw InputError("-o: cannot create " + quoted_text((fs::path(out) / gm.slug).string()) + ": " + error.message());
         // The edge comparison shares the range of the raw edge values.
         const vis::ElementData dihedral = vis::builtin_data(geometry, "dihedral");
         vis::Scene range_scene;

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/message.hpp"
 
 #include <cstring>
 #include <iostream>
@@ -58,16 +59,17 @@ int main(int argc, char** argv) {
         try {
             return c.run(argc - 1, argv + 1);
         } catch (const baryviz::InputError& e) {
-            std::cerr << "baryviz: error: " << e.what() << "\n";
+            // One printable line, whatever bytes of a file or argument the message quotes.
+            std::cerr << "baryviz: error: " << baryviz::printable_message(e.what()) << "\n";
             return 2;
         } catch (const std::bad_alloc&) {
             std::cerr << "baryviz: error: out of memory\n";
             return 2;
         } catch (const std::exception& e) {
-            std::cerr << "baryviz: internal error: " << e.what() << "\n";
+            std::cerr << "baryviz: internal error: " << baryviz::printable_message(e.what()) << "\n";
             return 3;
         }
     }
-    std::cerr << "baryviz: error: unknown command '" << name << "' (see 'baryviz --help')\n";
+    std::cerr << "baryviz: error: unknown command " << baryviz::quoted_text(name) << " (see 'baryviz --help')\n";
     return 2;
 }

@@ -3,14 +3,21 @@
 #include "args.hpp"
 
 #include "baryviz/mesh/mesh.hpp"
+#include "baryviz/util/atomic_file.hpp"
+
+#include <vector>
 
 namespace baryviz::cli {
 
 // Declares the MESH positional (optional), --shape and --weld.
 void add_mesh_input_options(ArgParser& parser);
 
-// Loads the file or builds the shape (on `threads` threads where the shape's construction has
-// parallel loops; 0 = all); exactly one of the two must be given (InputError otherwise).
+// The MESH file, if one is given, for refuse_output_onto_inputs.
+std::vector<NamedInput> mesh_input_files(const ArgParser& parser);
+
+// Loads the file (after check_input_file: a directory, FIFO or device is refused at once) or
+// builds the shape (on `threads` threads where the shape's construction has parallel loops;
+// 0 = all); exactly one of the two must be given (InputError otherwise).
 Mesh mesh_from_arguments(const ArgParser& parser, int threads = 0);
 
 }  // namespace baryviz::cli

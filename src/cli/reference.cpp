@@ -15,7 +15,9 @@
 #include "baryviz/image/hash.hpp"
 #include "baryviz/image/png.hpp"
 #include "baryviz/testing/manifest.hpp"
+#include "baryviz/util/atomic_file.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/util/message.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -83,7 +85,10 @@ std::string command_of(const ReferenceCase& c) {
 int regenerate(const std::string& dir) {
     std::error_code error;
     fs::create_directories(dir, error);
-    if (error) throw InputError(dir + ": cannot create: " + error.message());
+    if (error) throw InputError(quoted_text(dir) + ": cannot create: " + error.message());
+    // Every file it writes, checked before the first is rendered.
+    for (const ReferenceCase& c : kCases) check_output_file("", (fs::path(dir) / (std::string(c.name) + ".png")).string());
+    check_output_file("", (fs::path(dir) / kManifest).string());
     testing::Manifest manifest = testing::new_manifest({
         "Golden images of the CPU reference renderer, a golden manifest (include/baryviz/testing/manifest.hpp):",
         "sha256 is of the decoded RGBA8 pixels, top row first (baryviz::sha256_hex(ImageRGBA8)); every case is exact.",
@@ -120,7 +125,10 @@ int regenerate(const std::string& dir) {
 int check(const std::string& dir, const std::string& output_dir, int jobs) {
     const std::string path = (fs::path(dir) / kManifest).string();
     std::error_code ec;
-    if (!fs::exists(path, ec)) throw InputError(path + ": cannot read (run 'baryviz reference regenerate " + dir + "' first)");
+    if (!fs::exists(path, ec)) {
+        throw InputError(quoted_text(path) + ": cannot read (run 'baryviz reference regenerate " + printable(dir) + "' first)");
+    }
+    check_input_file("", path);  // a directory or FIFO named manifest.tsv
     const testing::Manifest manifest = testing::read_manifest(path);
     std::map<std::string, std::string> known;
     for (const ReferenceCase& c : kCases) known[c.name] = command_of(c);
@@ -186,9 +194,12 @@ int run_reference(int argc, char** argv) {
     const std::string action = *p.positional_value("ACTION");
     const std::string dir = p.positional_value("DIR").value_or("reference_images");
     const int jobs = static_cast<int>(p.get_int("--jobs", 1, 256));
+    if (action != "regenerate" && action != "check") {
+        throw InputError("reference: expected regenerate or check, got " + quoted_text(action));
+    }
     if (action == "regenerate") return regenerate(dir);
     if (action == "check") return check(dir, p.get("--output"), jobs);
-    throw InputError("reference: expected regenerate or check, got '" + action + "'");
+    throw InputError("reference: expected regenerate or check, got " + quoted_text(action));
 }
 
 }  // namespace baryviz::cli

@@ -53,21 +53,14 @@ std::string lower_extension(const std::string& path) {
     return ext;
 }
 
-// Refuses, before anything is rendered, an output path that cannot be written: a directory, or a
-// file in a directory that does not exist or is not writable.
-void check_output_path(const std::string& flag, const std::string& path) {
-    namespace fs = std::filesystem;
-    std::error_code ignored;
-    if (path.empty()) throw InputError(flag + ": empty file name");
-    if (fs::is_directory(path, ignored)) throw InputError(flag + ": cannot write '" + path + "': is a directory");
-    const fs::path parent = fs::path(path).parent_path();
-    const fs::path dir = parent.empty() ? fs::path(".") : parent;
-    if (!fs::is_directory(dir, ignored)) {
-        throw InputError(flag + ": cannot write '" + path + "': directory '" + dir.string() + "' does not exist");
-    }
-    if (::access(dir.c_str(), W_OK) != 0) {
-        throw InputError(flag + ": cannot write '" + path + "': directory '" + dir.string() + "' is not writable");
-    }
+// Refuses, before anything is rendered, an output path that cannot be written (a directory, a
+// FIFO or device, a file in a folder that does not exist or is not writable) or that is one of
+// the command's inputs (the mesh, a data file).
+void check_output_path(const ArgParser& p, const std::string& flag, const std::string& path) {
+    check_output_file(flag, path);
+    std::vector<NamedInput> inputs = mesh_input_files(p);
+    for (NamedInput& input : scene_input_files(p)) inputs.push_back(std::move(input));
+    refuse_output_onto_inputs(flag, path, inputs);
 }
 
 // What `render` writes: -o in --format from a --target, and optionally --depth-out.
@@ -87,7 +80,7 @@ RenderOutputs render_outputs(const ArgParser& p) {
     const RenderColorOutput color = render_color_output(p);
     o.pfm = color.pfm;
     o.target = color.target;
-    check_output_path("-o", o.color_path);
+    check_output_path(p, "-o", o.color_path);
     if (p.has("--depth-out")) {
         o.depth_path = p.get("--depth-out");
         const std::string ext = lower_extension(*o.depth_path);
@@ -95,7 +88,7 @@ RenderOutputs render_outputs(const ArgParser& p) {
             throw InputError("--depth-out: expected a .pfm or .png file name, got '" + *o.depth_path + "'");
         }
         o.depth_pfm = ext == ".pfm";
-        check_output_path("--depth-out", *o.depth_path);
+        check_output_path(p, "--depth-out", *o.depth_path);
         std::error_code ignored;
         if (*o.depth_path == o.color_path || std::filesystem::equivalent(*o.depth_path, o.color_path, ignored)) {
             throw InputError("--depth-out: '" + *o.depth_path + "' is also the -o file");

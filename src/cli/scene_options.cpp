@@ -3,6 +3,7 @@
 #include "baryviz/util/error.hpp"
 #include "baryviz/vis/data_file.hpp"
 
+#include <filesystem>
 #include <string>
 
 namespace baryviz::cli {
@@ -73,6 +74,14 @@ void add_scene_options(ArgParser& p) {
     p.flag("--colorbar", "append a legend: the colour map with tick values and the data's histogram");
 }
 
+std::vector<NamedInput> scene_input_files(const ArgParser& p) {
+    std::vector<NamedInput> files;
+    for (const DataFileFlag& f : kDataFiles) {
+        for (const std::string& path : p.get_all(f.flag)) files.push_back({f.flag, path});
+    }
+    return files;
+}
+
 void apply_scene_options(const ArgParser& p, const vis::RenderMode& mode, const vis::MeshGeometry& geometry,
                          vis::Scene& scene) {
     const std::string boundary = p.get("--boundary");
@@ -88,6 +97,8 @@ void apply_scene_options(const ArgParser& p, const vis::RenderMode& mode, const 
         file = &f;
     }
     if (file) {
+        std::error_code ignored;  // a directory or FIFO: one line, not a hang (a missing file: the reader says so)
+        if (std::filesystem::exists(p.get(file->flag), ignored)) check_input_file(file->flag, p.get(file->flag));
         scene.data = vis::read_element_data_file(p.get(file->flag), file->element, geometry.topology,
                                                  p.has("--data") ? p.get("--data") : "");
     } else if (p.has("--data")) {

@@ -3,6 +3,9 @@
 // the overlays, shared with the commands that render scenes (gallery, reference).
 #include "args.hpp"
 
+#include <vector>
+
+#include "baryviz/util/atomic_file.hpp"
 #include "baryviz/vis/builtin_data.hpp"
 #include "baryviz/vis/scene.hpp"
 
@@ -18,6 +21,9 @@ void add_scene_options(ArgParser& parser);
 // the default quantity. Throws InputError on anything malformed.
 void apply_scene_options(const ArgParser& parser, const vis::RenderMode& mode, const vis::MeshGeometry& geometry,
                          vis::Scene& scene);
+
+// The data files the options name (--vertex-data ... --face-data), for refuse_output_onto_inputs.
+std::vector<NamedInput> scene_input_files(const ArgParser& parser);
 
 // `--outward`: reverses every face of a closed, consistently oriented mesh with negative signed
 // volume. Returns whether it did. `threads`: for building the topology (0 = all).

@@ -276,6 +276,12 @@ int run_view(int argc, char** argv) {
 
     const int frames = static_cast<int>(p.get_int("--frames", 1, 1000));
     const bool scripted = p.has("--screenshot");
+    if (scripted) {  // checked before the window opens and before any 'S' screenshot is written
+        std::vector<NamedInput> inputs = mesh_input_files(p);
+        for (NamedInput& input : scene_input_files(p)) inputs.push_back(std::move(input));
+        check_output_file("--screenshot", p.get("--screenshot"));
+        refuse_output_onto_inputs("--screenshot", p.get("--screenshot"), inputs);
+    }
     const std::string keys = p.has("--keys") ? p.get("--keys") : "";
     gl::SourceOverrides overrides;
     if (p.has("--glsl-dir")) overrides = gl::read_source_overrides(p.get("--glsl-dir"));
