@@ -182,16 +182,8 @@ ImageRGBA32F read_pfm(const std::string& path, PfmHeader* header) {
 }
 
 std::vector<std::uint8_t> encode_pfm(const ImageRGBA32F& image, PfmChannels channels, const std::string& name) {
-    if (!detail::image_size_is_sane(image.width, image.height)) {
-        throw InputError("cannot write " + quoted(name) + ": image size " +
-                         detail::size_text(image.width, image.height) + " is out of range");
-    }
-    const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-    if (image.pixels.size() != pixels * 4) {
-        throw InputError("cannot write " + quoted(name) + ": pixel buffer holds " +
-                         std::to_string(image.pixels.size()) + " floats, " +
-                         detail::size_text(image.width, image.height) + " RGBA needs " + std::to_string(pixels * 4));
-    }
+    detail::check_writable(image, name, "floats");
+    const std::size_t pixels = image.pixels.size() / 4;
     const std::string head = std::string(pfm_magic(channels)) + "\n" + std::to_string(image.width) + " " +
                              std::to_string(image.height) + "\n-1.0\n";
     const int n = pfm_channel_count(channels);

@@ -259,16 +259,8 @@ ImageRGBA8 decode_png(const std::vector<std::uint8_t>& bytes, const std::string&
 ImageRGBA8 read_png(const std::string& path) { return decode_png(detail::read_whole_file(path), path); }
 
 std::vector<std::uint8_t> encode_png(const ImageRGBA8& image, const std::string& name) {
-    if (!detail::image_size_is_sane(image.width, image.height)) {
-        throw InputError("cannot write " + quoted(name) + ": image size " + size_text(image.width, image.height) +
-                         " is out of range");
-    }
-    const std::size_t expected = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4;
-    if (image.pixels.size() != expected) {
-        throw InputError("cannot write " + quoted(name) + ": pixel buffer holds " +
-                         std::to_string(image.pixels.size()) + " bytes, " + size_text(image.width, image.height) +
-                         " RGBA needs " + std::to_string(expected));
-    }
+    detail::check_writable(image, name, "bytes");
+    const std::size_t expected = image.pixels.size();
     // stb_image_write's zlib and filter choice are deterministic, and this project never calls
     // stbi_flip_vertically_on_write or changes stbi_write_png_compression_level, so the bytes
     // are a function of the pixels alone.
@@ -373,16 +365,8 @@ struct PngWriteStruct {
 }  // namespace
 
 std::vector<std::uint8_t> encode_png16(const ImageRGBA16& image, const std::string& name, Png16Channels channels) {
-    if (!detail::image_size_is_sane(image.width, image.height)) {
-        throw InputError("cannot write " + quoted(name) + ": image size " + size_text(image.width, image.height) +
-                         " is out of range");
-    }
-    const std::size_t expected = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4;
-    if (image.pixels.size() != expected) {
-        throw InputError("cannot write " + quoted(name) + ": pixel buffer holds " +
-                         std::to_string(image.pixels.size()) + " samples, " + size_text(image.width, image.height) +
-                         " RGBA needs " + std::to_string(expected));
-    }
+    detail::check_writable(image, name, "samples");
+    const std::size_t expected = image.pixels.size();
     std::vector<std::uint8_t> out;
     out.reserve(expected + 1024);
     std::vector<std::uint8_t> row(static_cast<std::size_t>(image.width) * 8);
