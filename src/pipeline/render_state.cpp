@@ -1,5 +1,7 @@
 #include "baryviz/pipeline/draw.hpp"
 
+#include <cmath>
+
 namespace baryviz::detail {
 
 void validate_render_state(const RenderState& state, const Framebuffer& fb) {
@@ -16,6 +18,13 @@ void validate_render_state(const RenderState& state, const Framebuffer& fb) {
         state.viewport.height > kMaxFramebufferSide) {
         throw InputError("viewport " + std::to_string(state.viewport.width) + "x" +
                          std::to_string(state.viewport.height) + " is out of range");
+    }
+    if (state.scissor.width < 0 || state.scissor.height < 0) {
+        throw InputError("scissor rectangle " + std::to_string(state.scissor.width) + "x" +
+                         std::to_string(state.scissor.height) + " has a negative side");
+    }
+    if (!std::isfinite(state.polygon_offset.factor) || !std::isfinite(state.polygon_offset.units)) {
+        throw InputError("polygon offset factor and units must be finite");
     }
     if (state.threads < 0) throw InputError("thread count must be 0 (automatic) or positive");
 }

@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cstdint>
 #include <span>
 
@@ -65,8 +66,9 @@ inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
 
 struct TileGrid {
     int tile_size, columns, rows;
-    // The pixels a draw may write: the viewport within the framebuffer. Setup clips every
-    // triangle's bounds to it, so nothing outside it is binned or visited.
+    // The pixels a draw may write: the viewport within the framebuffer, and within the scissor
+    // rectangle when the scissor test is on. Setup clips every triangle's bounds to it, so
+    // nothing outside it is binned or visited: the scissor test costs nothing per fragment.
     PixelRect scissor;
 
     int count() const { return columns * rows; }
@@ -84,6 +86,14 @@ inline TileGrid make_tile_grid(int width, int height, const RenderState& state) 
     grid.scissor = intersect({state.viewport.x, state.viewport.y, state.viewport.x + state.viewport.width,
                               state.viewport.y + state.viewport.height},
                              {0, 0, width, height});
+    if (state.scissor.enabled) {
+        // In 64 bits: x + width may exceed INT_MAX (glScissor accepts any non-negative size).
+        const auto end = [](int origin, int size) {
+            return static_cast<int>(std::min<long long>(INT_MAX, static_cast<long long>(origin) + size));
+        };
+        grid.scissor = intersect(grid.scissor, {state.scissor.x, state.scissor.y, end(state.scissor.x, state.scissor.width),
+                                                end(state.scissor.y, state.scissor.height)});
+    }
     return grid;
 }
 

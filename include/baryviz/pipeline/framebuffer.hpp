@@ -86,6 +86,11 @@ public:
         }
     }
     glm::vec4 color(int x, int y) const;  // the stored value (RGBA8 as value / 255)
+    // The stored colour of pixel (x, y) itself, for the fragment operations' read-modify-write
+    // (blending, write masks): an RGBA8 target's 4 bytes (r, g, b, a), an RGBA32F target's value.
+    // Only for a target of that format.
+    std::uint8_t* rgba8_at(int x, int y) { return &color8_[index(x, y) * 4]; }
+    glm::vec4& rgba32f_at(int x, int y) { return color32f_[index(x, y)]; }
 
     ImageRGBA8 read_rgba8(int threads = 0) const;            // PNG layout: row 0 at the top
     void read_rgba8(ImageRGBA8& into, int threads = 0) const;  // into an image of this size (no allocation)

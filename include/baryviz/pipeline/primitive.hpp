@@ -9,7 +9,8 @@
 //   * trivial rejection, and clipping of what crosses a plane (clipping.hpp), fanned back into
 //     triangles;
 //   * the viewport transform and snapping (fixed_point.hpp), integer edge setup (setup.hpp),
-//     face culling, clipping of the bounds to the grid's scissor rectangle, attribute planes;
+//     face culling, clipping of the bounds to the grid's scissor rectangle (viewport and
+//     scissor test), attribute planes, the polygon offset of the depth plane;
 //   * handing each surviving triangle to the binner (bin.hpp).
 // Does NOT:
 //   * run the vertex shader (draw.hpp's vertex stage);
@@ -103,6 +104,31 @@ inline ProjectedVertex project_vertex(const glm::vec4& clip, const ClipPlanes& p
 // Bitwise equality (so -0 != +0 and NaN == the same NaN): the projection of equal bits is equal.
 inline bool same_bits(const glm::vec4& a, const glm::vec4& b) { return std::memcmp(&a, &b, sizeof(glm::vec4)) == 0; }
 
+// The polygon offset o = factor · DZ + r · units of a set-up triangle (GL 4.6 §14.6.5;
+// RenderState::polygon_offset), added to its depth plane's base so that every sample's depth is
+// z + o, rounded once to float and clamped to [0, 1] (tile_raster.hpp, sample_depth). In double,
+// in this order:
+//   * the slopes in window pixels from the snapped setup: z = z_0 + λ_1·(z_1 − z_0) +
+//     λ_2·(z_2 − z_0) with λ_i = E_i / 2A, so ∂z/∂x = (A_1·(z_1 − z_0) + A_2·(z_2 − z_0)) ·
+//     (2^bits / 2A), ∂z/∂y with the B_i; DZ = max(|∂z/∂x|, |∂z/∂y|);
+//   * r = 2^(e − 23), e = ilogb(max(|z_0|, |z_1|, |z_2|)), at least −126 (also for all-zero depths);
+//   * o = factor · DZ + r · units.
+// llvmpipe computes the same quantities in float from its own (unsnapped) setup, so a sloped
+// triangle's offset may differ in the last bits; with factor = 0 on a triangle of constant depth
+// both are exactly z + units · r.
+inline double polygon_offset(const PolygonOffset& offset, const TriangleEdges& edges, double inv_twice_area,
+                             const AttributePlane& z, float z0, float z1, float z2) {
+    const double per_pixel = static_cast<double>(std::int64_t{1} << edges.subpixel_bits) * inv_twice_area;
+    const double dzdx = (static_cast<double>(edges.edge[1].a) * z.delta1 + static_cast<double>(edges.edge[2].a) * z.delta2) * per_pixel;
+    const double dzdy = (static_cast<double>(edges.edge[1].b) * z.delta1 + static_cast<double>(edges.edge[2].b) * z.delta2) * per_pixel;
+    const double dz = std::max(std::fabs(dzdx), std::fabs(dzdy));
+    const float zmax = std::max({std::fabs(z0), std::fabs(z1), std::fabs(z2)});
+    const int e = zmax > 0.0f ? std::max(std::ilogb(zmax), -126) : -126;
+    const double r = std::ldexp(1.0, e - 23);
+    const double a = static_cast<double>(offset.factor) * dz, b = r * static_cast<double>(offset.units);
+    return a + b;
+}
+
 // Setup, culling and binning of one triangle whose vertices are projected and snapped.
 template <class V>
 void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const ProjectedVertex*, 3>& v,
@@ -123,6 +149,9 @@ void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const Projec
     t.inv_twice_area = 1.0 / static_cast<double>(t.edges.twice_area);
     for (int i = 0; i < 3; ++i) t.inv_w[i] = v[i]->inv_w;
     t.z = attribute_plane(v[0]->z, v[1]->z, v[2]->z);
+    if (ctx.state.polygon_offset.fill) {
+        t.z.base += polygon_offset(ctx.state.polygon_offset, t.edges, t.inv_twice_area, t.z, v[0]->z, v[1]->z, v[2]->z);
+    }
     for (std::size_t k = 0; k < attribute_count_v<V>; ++k) {
         t.attributes[k] = attribute_plane(attributes[0][k], attributes[1][k], attributes[2][k]);
     }

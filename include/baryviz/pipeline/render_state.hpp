@@ -1,5 +1,6 @@
 #pragma once
-// The fixed-function state of a draw: viewport, snapping precision, culling, depth, tiling.
+// The fixed-function state of a draw: viewport, snapping precision, culling, scissor, depth,
+// polygon offset, blending and colour write masks, tiling.
 //
 // Conventions (the same as OpenGL's, so a GPU render of the same scene is comparable):
 //   * clip space -> normalized device coordinates by division by w;
@@ -10,10 +11,85 @@
 //   * front faces are counter-clockwise in window coordinates (glFrontFace(GL_CCW)).
 #include <cstdint>
 
+#include <glm/vec4.hpp>
+
 namespace baryviz {
 
 enum class CullMode : std::uint8_t { none, back, front };
-enum class DepthTest : std::uint8_t { off, less, less_equal, always };
+// The depth test: `off` is glDisable(GL_DEPTH_TEST) (no test and no depth write); the others are
+// glDepthFunc's eight functions, comparing the fragment's depth z with the stored one, z OP stored
+// (never = GL_NEVER, less = GL_LESS, equal = GL_EQUAL, less_equal = GL_LEQUAL, greater =
+// GL_GREATER, not_equal = GL_NOTEQUAL, greater_equal = GL_GEQUAL, always = GL_ALWAYS). The first
+// four keep their old values.
+enum class DepthTest : std::uint8_t { off, less, less_equal, always, never, equal, greater, not_equal, greater_equal };
+
+// glBlendEquationSeparate's equations (GL 4.6 §17.3.6.1, table 17.1): with S, D the source and
+// destination and s, d their factors, add = S·s + D·d, subtract = S·s − D·d, reverse_subtract =
+// D·d − S·s, min = min(S, D), max = max(S, D) (min and max ignore the factors, as in GL).
+enum class BlendEquation : std::uint8_t { add, subtract, reverse_subtract, min, max };
+
+// glBlendFuncSeparate's factors (GL 4.6 table 17.2), for the RGB channels (per channel) and for
+// alpha: src_color on alpha is the source alpha, and so on; src_alpha_saturate is
+// min(A_s, 1 − A_d) on RGB and 1 on alpha. Constants come from RenderState::blend_constant.
+enum class BlendFactor : std::uint8_t {
+    zero,
+    one,
+    src_color,
+    one_minus_src_color,
+    dst_color,
+    one_minus_dst_color,
+    src_alpha,
+    one_minus_src_alpha,
+    dst_alpha,
+    one_minus_dst_alpha,
+    constant_color,
+    one_minus_constant_color,
+    constant_alpha,
+    one_minus_constant_alpha,
+    src_alpha_saturate,
+};
+
+// glColorMask: which channels of the colour target a fragment writes.
+struct ColorMask {
+    bool r = true, g = true, b = true, a = true;
+    bool all() const { return r && g && b && a; }
+    bool operator==(const ColorMask&) const = default;
+};
+
+// The blending and write mask of ONE colour target (as Vulkan's per-attachment
+// VkPipelineColorBlendAttachmentState and GL's glEnablei / glBlendFuncSeparatei /
+// glColorMaski). Today a framebuffer has one colour target, so RenderState has one BlendState;
+// multiple render targets will make it one per target (the blend constant stays global, as in GL
+// and Vulkan). The arithmetic and its precision: fragment_ops.hpp. The defaults (blending off,
+// every channel written) are the plain colour write, at no cost.
+struct BlendState {
+    bool enabled = false;  // glEnable(GL_BLEND)
+    BlendEquation equation_rgb = BlendEquation::add, equation_alpha = BlendEquation::add;
+    BlendFactor src_rgb = BlendFactor::one, dst_rgb = BlendFactor::zero;
+    BlendFactor src_alpha = BlendFactor::one, dst_alpha = BlendFactor::zero;
+    ColorMask write_mask;  // applies with blending on or off
+};
+
+// glEnable(GL_SCISSOR_TEST) + glScissor: only pixels with x <= px < x + width and
+// y <= py < y + height are written, in window coordinates (origin at the bottom-left, as the
+// viewport). Applied as an intersection with the draw's tile-grid rectangle (bin.hpp), so nothing
+// outside it is binned or visited. width and height must not be negative (GL_INVALID_VALUE).
+struct Scissor {
+    bool enabled = false;
+    int x = 0, y = 0, width = 0, height = 0;
+};
+
+// glEnable(GL_POLYGON_OFFSET_FILL) + glPolygonOffset(factor, units) (GL 4.6 §14.6.5): every
+// fragment of a triangle gets o = factor · DZ + r · units added to its window depth, the result
+// clamped to [0, 1] (the depth test, the depth written and gl_FragCoord.z all see it). DZ is the
+// triangle's largest depth slope max(|∂z/∂x|, |∂z/∂y|) in window pixels; r, the minimum
+// resolvable difference of the 32-bit float depth buffer, is 2^(e − 23) with e the exponent of the
+// largest of the triangle's three window depths (z = 1.m · 2^e; e = −126 when all three are 0).
+// How it is computed: primitive.hpp, polygon_offset. Fill only: there are no line or point modes.
+struct PolygonOffset {
+    bool fill = false;
+    float factor = 0.0f, units = 0.0f;
+};
 
 // Tile sizes accepted (RenderState::tile_size, always even): tiles start on even pixels so
 // that no 2×2 quad straddles two tiles, and 2 is one quad. 1024 is a bound on what is
@@ -35,8 +111,13 @@ struct RenderState {
     int subpixel_bits = 8;
 
     CullMode cull = CullMode::none;
+    Scissor scissor;
     DepthTest depth_test = DepthTest::less;
-    bool depth_write = true;
+    bool depth_write = true;  // glDepthMask; nothing is written with the depth test off
+    PolygonOffset polygon_offset;
+
+    BlendState blend;                     // of the one colour target
+    glm::vec4 blend_constant{0.0f};       // glBlendColor
 
     // Square screen tiles, in pixels; an even number from kMinTileSize to kMaxTileSize. The
     // image does not depend on it, only the speed does.
