@@ -11,15 +11,63 @@
 
 namespace baryviz::gl {
 
+namespace {
+
+GLenum gl_depth_func(DepthTest t) {
+    switch (t) {
+        case DepthTest::never: return GL_NEVER;
+        case DepthTest::less: return GL_LESS;
+        case DepthTest::equal: return GL_EQUAL;
+        case DepthTest::less_equal: return GL_LEQUAL;
+        case DepthTest::greater: return GL_GREATER;
+        case DepthTest::not_equal: return GL_NOTEQUAL;
+        case DepthTest::greater_equal: return GL_GEQUAL;
+        case DepthTest::always:
+        case DepthTest::off: return GL_ALWAYS;
+    }
+    return GL_ALWAYS;
+}
+
+GLenum gl_blend_equation(BlendEquation e) {
+    switch (e) {
+        case BlendEquation::add: return GL_FUNC_ADD;
+        case BlendEquation::subtract: return GL_FUNC_SUBTRACT;
+        case BlendEquation::reverse_subtract: return GL_FUNC_REVERSE_SUBTRACT;
+        case BlendEquation::min: return GL_MIN;
+        case BlendEquation::max: return GL_MAX;
+    }
+    return GL_FUNC_ADD;
+}
+
+GLenum gl_blend_factor(BlendFactor f) {
+    switch (f) {
+        case BlendFactor::zero: return GL_ZERO;
+        case BlendFactor::one: return GL_ONE;
+        case BlendFactor::src_color: return GL_SRC_COLOR;
+        case BlendFactor::one_minus_src_color: return GL_ONE_MINUS_SRC_COLOR;
+        case BlendFactor::dst_color: return GL_DST_COLOR;
+        case BlendFactor::one_minus_dst_color: return GL_ONE_MINUS_DST_COLOR;
+        case BlendFactor::src_alpha: return GL_SRC_ALPHA;
+        case BlendFactor::one_minus_src_alpha: return GL_ONE_MINUS_SRC_ALPHA;
+        case BlendFactor::dst_alpha: return GL_DST_ALPHA;
+        case BlendFactor::one_minus_dst_alpha: return GL_ONE_MINUS_DST_ALPHA;
+        case BlendFactor::constant_color: return GL_CONSTANT_COLOR;
+        case BlendFactor::one_minus_constant_color: return GL_ONE_MINUS_CONSTANT_COLOR;
+        case BlendFactor::constant_alpha: return GL_CONSTANT_ALPHA;
+        case BlendFactor::one_minus_constant_alpha: return GL_ONE_MINUS_CONSTANT_ALPHA;
+        case BlendFactor::src_alpha_saturate: return GL_SRC_ALPHA_SATURATE;
+    }
+    return GL_ONE;
+}
+
+}  // namespace
+
 void apply_render_state(const RenderState& s) {
     glViewport(s.viewport.x, s.viewport.y, s.viewport.width, s.viewport.height);
-    glDisable(GL_BLEND);
     glDisable(GL_DITHER);
-    glDisable(GL_SCISSOR_TEST);
     glDisable(GL_MULTISAMPLE);
     glDisable(GL_FRAMEBUFFER_SRGB);
     glDisable(GL_STENCIL_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
     glFrontFace(GL_CCW);
     if (s.cull == CullMode::none) {
@@ -28,21 +76,56 @@ void apply_render_state(const RenderState& s) {
         glEnable(GL_CULL_FACE);
         glCullFace(s.cull == CullMode::back ? GL_BACK : GL_FRONT);
     }
+    if (s.scissor.enabled) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(s.scissor.x, s.scissor.y, s.scissor.width, s.scissor.height);
+    } else {
+        glDisable(GL_SCISSOR_TEST);
+    }
     if (s.depth_test == DepthTest::off) {
         glDisable(GL_DEPTH_TEST);  // as the reference: no test and no depth write
     } else {
         glEnable(GL_DEPTH_TEST);
-        glDepthFunc(s.depth_test == DepthTest::less         ? GL_LESS
-                    : s.depth_test == DepthTest::less_equal ? GL_LEQUAL
-                                                            : GL_ALWAYS);
+        glDepthFunc(gl_depth_func(s.depth_test));
     }
     glDepthMask(s.depth_write ? GL_TRUE : GL_FALSE);
+    if (s.polygon_offset.fill) {
+        glEnable(GL_POLYGON_OFFSET_FILL);
+    } else {
+        glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    glPolygonOffset(s.polygon_offset.factor, s.polygon_offset.units);
+    const BlendState& b = s.blend;
+    if (b.enabled) {
+        glEnable(GL_BLEND);
+    } else {
+        glDisable(GL_BLEND);
+    }
+    glBlendEquationSeparate(gl_blend_equation(b.equation_rgb), gl_blend_equation(b.equation_alpha));
+    glBlendFuncSeparate(gl_blend_factor(b.src_rgb), gl_blend_factor(b.dst_rgb), gl_blend_factor(b.src_alpha),
+                        gl_blend_factor(b.dst_alpha));
+    glBlendColor(s.blend_constant.r, s.blend_constant.g, s.blend_constant.b, s.blend_constant.a);
+    glColorMask(b.write_mask.r ? GL_TRUE : GL_FALSE, b.write_mask.g ? GL_TRUE : GL_FALSE,
+                b.write_mask.b ? GL_TRUE : GL_FALSE, b.write_mask.a ? GL_TRUE : GL_FALSE);
 }
 
 void clear(const glm::vec4& color, float depth) {
+    // Framebuffer::clear's twin: the whole framebuffer, every channel, whatever the state says.
+    // glClear obeys the scissor test and the colour and depth masks, so they are lifted for the
+    // clear and put back after it.
+    GLboolean color_mask[4], depth_mask;
+    glGetBooleanv(GL_COLOR_WRITEMASK, color_mask);
+    glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_mask);
+    const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+    glDisable(GL_SCISSOR_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
     glClearColor(color.r, color.g, color.b, color.a);
     glClearDepth(depth);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glColorMask(color_mask[0], color_mask[1], color_mask[2], color_mask[3]);
+    glDepthMask(depth_mask);
+    if (scissor) glEnable(GL_SCISSOR_TEST);
 }
 
 void draw_indexed(const void* vertices, std::size_t vertex_size, std::size_t vertex_count,
