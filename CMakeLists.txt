@@ -30,6 +30,7 @@ endif()
 find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(PNG REQUIRED)  # libpng: 16-bit PNG output (stb_image_write writes 8 bits only)
+find_package(ZLIB REQUIRED)  # zlib: the palette-index check of a PNG inflates its image data (src/image/png.cpp)
 # Header-only, used only inside the libraries' .cpp files (JSON reports): BUILD_INTERFACE keeps
 # it out of the installed package's requirements.
 find_package(nlohmann_json 3 REQUIRED)
@@ -72,7 +73,7 @@ endif()
 baryviz_add_part(baryviz_util EXPORT util DIRS util PUBLIC baryviz_determinism ${BARYVIZ_OPENMP_TARGET})
 baryviz_add_part(baryviz_pipeline EXPORT pipeline DIRS pipeline PUBLIC baryviz_util glm::glm)
 baryviz_add_part(baryviz_image EXPORT image DIRS image PUBLIC baryviz_util
-  PRIVATE PkgConfig::baryviz_stb PNG::PNG $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+  PRIVATE PkgConfig::baryviz_stb PNG::PNG ZLIB::ZLIB $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 baryviz_add_part(baryviz_mesh EXPORT mesh DIRS mesh geometry PUBLIC baryviz_util glm::glm
                  PRIVATE tinyobjloader::tinyobjloader_double)
 baryviz_add_part(baryviz_vis EXPORT vis DIRS vis PUBLIC baryviz_pipeline baryviz_mesh baryviz_image)
