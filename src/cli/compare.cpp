@@ -14,6 +14,7 @@
 #include "baryviz/image/png.hpp"
 #include "baryviz/image/report_json.hpp"
 #include "baryviz/image/verdict.hpp"
+#include "baryviz/util/atomic_file.hpp"
 #include "baryviz/util/error.hpp"
 #include "baryviz/util/number_text.hpp"
 
@@ -179,6 +180,15 @@ int run_compare(int argc, char** argv) {
     apply_tolerance_flags(args, /*float_flags=*/true, tolerance);
     const std::string path_a = *args.positional_value("A");
     const std::string path_b = *args.positional_value("B");
+    // The output images are checked before any work, and may never be one of the inputs.
+    for (const char* flag : {"--diff", "--heatmap"}) {
+        if (!args.has(flag)) continue;
+        check_output_file(flag, args.get(flag));
+        refuse_output_onto_inputs(flag, args.get(flag), {{"A", path_a}, {"B", path_b}});
+    }
+    if (args.has("--diff") && args.has("--heatmap") && args.get("--diff") == args.get("--heatmap")) {
+        throw InputError("--diff and --heatmap name the same file '" + args.get("--diff") + "'");
+    }
 
     ImageFile file_a = read_image_file(path_a);
     ImageFile file_b = read_image_file(path_b);

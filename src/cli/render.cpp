@@ -192,7 +192,10 @@ void add_render_options(ArgParser& p) {
     p.flag("--outward", "reverse every face of a closed mesh whose signed volume is negative (faces wound clockwise "
                         "seen from outside, as the horse's), so normals point outwards");
     p.option("--threads", "N", "worker threads, 0 = all cores (the image does not depend on it)", "0");
-    p.option("--tile-size", "N", "screen tile size in pixels, even, 2..1024 (the image does not depend on it)", "64");
+    p.option("--tile-size", "N",
+             "screen tile size in pixels, even, " + std::to_string(kMinTileSize) + ".." + std::to_string(kMaxTileSize) +
+                 " (the image does not depend on it)",
+             "64");
     p.option("--subpixel-bits", "N", "sub-pixel precision of vertex snapping, 1..12 (match your GPU's GL_SUBPIXEL_BITS)", "8");
     p.option("--depth-test", "on|off", "depth test (less) and depth write", "on");
     p.option("--cull", "none|back|front", "face culling; front faces are counter-clockwise", "none");
@@ -233,7 +236,7 @@ vis::Scene render_scene(const ArgParser& p, const vis::RenderMode& mode, const M
         throw InputError("--camera: expected auto or window, got '" + camera + "'");
     }
     scene.state.threads = static_cast<int>(p.get_int("--threads", 0, 1024));
-    scene.state.tile_size = static_cast<int>(p.get_int("--tile-size", 2, 1024));
+    scene.state.tile_size = static_cast<int>(p.get_int("--tile-size", kMinTileSize, kMaxTileSize));
     scene.state.subpixel_bits = static_cast<int>(p.get_int("--subpixel-bits", kMinSubpixelBits, kMaxSubpixelBits));
     const std::string depth = p.get("--depth-test");
     if (depth != "on" && depth != "off") throw InputError("--depth-test: expected on or off, got '" + depth + "'");

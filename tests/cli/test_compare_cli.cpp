@@ -317,3 +317,19 @@ TEST_CASE("compare cli: --diff writes a readable diff image with a legend, befor
     CHECK(equal[0] < 100);
     CHECK((wrong[0] != equal[0] || wrong[1] != equal[1]));  // coloured
 }
+
+TEST_CASE("compare cli: --diff and --heatmap never overwrite an input, and are checked before any work") {
+    ScratchDir dir;
+    const std::string files = one_pixel_pair(dir);
+    const auto a_bytes = baryviz::read_png(dir.file("a.png")).pixels;
+    for (const std::string flag : {"--diff", "--heatmap"}) {
+        const Run onto_input = run_compare(files + " " + flag + " " + quote(dir.file("a.png")));
+        CAPTURE(onto_input.output);
+        CHECK(onto_input.status == 2);
+        CHECK(contains(onto_input.output, flag));
+        CHECK(baryviz::read_png(dir.file("a.png")).pixels == a_bytes);
+        const Run into_directory = run_compare(files + " " + flag + " " + quote(dir.path().string()));
+        CHECK(into_directory.status == 2);
+    }
+    CHECK(run_compare(files + " --diff " + quote(dir.file("x.png")) + " --heatmap " + quote(dir.file("x.png"))).status == 2);
+}
