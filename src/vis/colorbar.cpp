@@ -75,6 +75,33 @@ int text_scale(int height) { return height >= 512 ? 2 : 1; }
 
 int colorbar_panel_width(int height) { return 112 * text_scale(height); }
 
+namespace {
+
+// The value at height t in [0, 1] of the bar, lo + t (hi - lo). When hi - lo overflows float
+// (a range near ±3.4e38) the same is computed in double, so it stays finite; otherwise the float
+// expression is kept as it is, so that no pixel of an ordinary bar changes.
+float bar_value(float lo, float hi, float t) {
+    const float span = hi - lo;
+    if (std::isfinite(span)) return lo + t * span;
+    return static_cast<float>(static_cast<double>(lo) + static_cast<double>(t) * (static_cast<double>(hi) - lo));
+}
+
+// The histogram bin of a finite value, clamped into [lo, hi] as the map clamps it; an overflowing
+// span is handled in double (as bar_value), and the index is always in [0, bins).
+int histogram_bin(float v, float lo, float hi, int bins) {
+    float t = 0.5f;
+    if (hi > lo) {
+        const float span = hi - lo;
+        t = std::isfinite(span) ? (std::clamp(v, lo, hi) - lo) / span
+                                : static_cast<float>((static_cast<double>(std::clamp(v, lo, hi)) - lo) /
+                                                     (static_cast<double>(hi) - lo));
+    }
+    if (!(t >= 0.0f)) t = 0.0f;  // also NaN
+    return std::min(static_cast<int>(std::min(t, 1.0f) * static_cast<float>(bins)), bins - 1);
+}
+
+}  // namespace
+
 std::vector<double> nice_ticks(double lo, double hi, int max_ticks) {
     std::vector<double> ticks;
     if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi) || max_ticks < 1) return ticks;
@@ -124,7 +151,7 @@ ImageRGBA8 append_colorbar(const ImageRGBA8& image, const ColorBar& bar) {
     const int hist_x0 = x0 + 4 * s, hist_x1 = x0 + 30 * s, bar_x0 = x0 + 32 * s, bar_x1 = x0 + 44 * s;
     for (int row = top; row < bottom; ++row) {
         const float t = (static_cast<float>(bottom - row) - 0.5f) / static_cast<float>(bar_height);
-        const float v = lo + t * (hi - lo);
+        const float v = bar_value(lo, hi, t);
         fill(out, bar_x0, row, bar_x1, row + 1, rgba8(bar.map->map(v, bar.range)));
     }
 
@@ -133,8 +160,7 @@ ImageRGBA8 append_colorbar(const ImageRGBA8& image, const ColorBar& bar) {
     std::vector<std::size_t> counts(bins, 0);
     for (float v : bar.values) {
         if (v != v) continue;
-        const float t = hi > lo ? (std::clamp(v, lo, hi) - lo) / (hi - lo) : 0.5f;
-        counts[std::min(static_cast<int>(t * static_cast<float>(bins)), bins - 1)] += 1;
+        counts[histogram_bin(v, lo, hi, bins)] += 1;
     }
     const std::size_t most = *std::max_element(counts.begin(), counts.end());
     for (int k = 0; k < bins && most > 0; ++k) {

@@ -11,6 +11,10 @@
 // "no data: N" at the bottom. Text is stb_easy_font's (text.hpp), twice as large from 512
 // pixels of height up. Labels are printed with %.3g, or with as many more significant digits
 // (up to 9) as it takes to print neighbouring ticks differently.
+//
+// Limits: a range wider than float can hold (hi - lo beyond 3.4e38) is drawn, with its bar and
+// histogram computed in double, but the colour map's own normalisation overflows there, as the
+// GLSL twin's does, so such values show in the no-data colour.
 #include "baryviz/image/image.hpp"
 #include "baryviz/vis/colormap.hpp"
 #include "baryviz/vis/value_range.hpp"
