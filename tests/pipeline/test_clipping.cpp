@@ -136,6 +136,49 @@ TEST_CASE("NaN and infinite positions draw nothing and do not crash") {
     for (const auto& p : out) REQUIRE(p.z == 0.0f);
 }
 
+TEST_CASE("a w so small that 1/w overflows float draws nothing, and never snaps an infinity or stores NaN depth") {
+    // Uniformly scaled by 1e-39, the clip coordinates name the same points as with w = 1, but
+    // 1/w = 1e39 is beyond float: the triangle is dropped (documented in primitive.hpp). Before,
+    // inf and NaN window coordinates reached snap_to_subpixel's int64 cast (UBSan). The second
+    // triangle has one such vertex among normal ones; the third one is ordinary and must draw.
+    const int size = 16;
+    const glm::mat4 tiny(1e-39f);  // (x, y, z, 1) · 1e-39
+    const std::vector<UvVertexShader::Input> v = {{{-1.0f, -1.0f, 0.0f}, {}}, {{1.0f, -1.0f, 0.0f}, {}}, {{0.0f, 1.0f, 0.0f}, {}}};
+    for (const auto& p : render_uv(size, tiny, v, {0, 1, 2})) REQUIRE(p.z == 0.0f);
+
+    // The first triangle has w = 1e-39 at its vertex at the origin (x = y = z = 0) and lies
+    // inside the second, ordinary one: a pixel shaded twice would show it was drawn.
+    const std::vector<UvVertexShader::Input> mixed = {{{0.0f, 0.0f, 0.0f}, {}}, {{1.0f, -1.0f, 0.0f}, {}}, {{0.0f, 1.0f, 0.0f}, {}},
+                                                      {{-1.0f, -1.0f, 0.5f}, {}}, {{1.0f, -1.0f, 0.5f}, {}}, {{0.0f, 1.0f, 0.5f}, {}}};
+    Framebuffer fb(size, size);
+    RenderState state;
+    state.viewport = {0, 0, size, size};
+    std::vector<glm::vec3> out(size * size, glm::vec3(0.0f));
+    struct MixedShader {
+        using Input = UvVertexShader::Input;
+        using Output = UvVertex;
+        Output operator()(const Input& in) const {
+            Output o;
+            const bool at_origin = in.position == glm::vec3(0.0f);
+            o.position = glm::vec4(in.position, at_origin ? 1e-39f : 1.0f);
+            o.smooth.uv = in.uv;
+            return o;
+        }
+    };
+    state.depth_test = DepthTest::always;
+    draw(fb, state, MixedShader{}, UvCapture{size, &out}, std::span<const UvVertexShader::Input>(mixed),
+         std::span<const std::uint32_t>(std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5}));
+    int covered = 0;
+    for (int y = 0; y < size; ++y) {
+        for (int x = 0; x < size; ++x) {
+            REQUIRE(std::isfinite(fb.depth(x, y)));
+            REQUIRE(out[y * size + x].z <= 1.0f);  // the first triangle drew nothing
+            covered += out[y * size + x].z > 0.0f ? 1 : 0;
+        }
+    }
+    CHECK(covered > size * size / 4);  // the ordinary triangle: about half of the viewport
+}
+
 TEST_CASE("out-of-range indices and bad state are reported as input errors") {
     const std::vector<glm::vec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
     CHECK_THROWS_AS(test::draw_window_triangles(8, 8, v, {0, 1, 3}), InputError);

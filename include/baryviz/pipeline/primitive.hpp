@@ -77,8 +77,15 @@ inline constexpr unsigned kNeedsClipping = 1u << kClipPlaneCount;
 inline constexpr unsigned kNonFinite = 1u << (kClipPlaneCount + 1);
 static_assert(kNeedsClipping == 1u << 6 && kNonFinite == 1u << 7 && (kAllClipPlanes & (kNeedsClipping | kNonFinite)) == 0);
 
+// A vertex inside the clip volume whose window coordinates still overflow -- 1/w beyond float's
+// range, w below about 2.9e-39 -- is kNonFinite too: its triangle draws nothing (what a GPU does
+// there is undefined), and no infinity or NaN is ever snapped or stored as depth.
 inline ProjectedVertex project_window_vertex(const WindowVertex& w, int subpixel_bits) {
     ProjectedVertex p{};
+    if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z) || !std::isfinite(w.inv_w)) {
+        p.outcode = kNonFinite;
+        return p;
+    }
     p.z = w.z;
     p.inv_w = w.inv_w;
     p.x = static_cast<std::int32_t>(snap_to_subpixel(w.x, subpixel_bits));
@@ -198,6 +205,7 @@ void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<V, 3>& tri,
             const glm::vec4 clip(polygon.vertex[k[j]].position);
             if (!(clip.w > 0.0f)) usable = false;  // only a degenerate remnant of clipping at w = 0
             piece[j] = project_window_vertex(window_from_clip(clip, ctx.state.viewport), ctx.state.subpixel_bits);
+            if (piece[j].outcode & kNonFinite) usable = false;  // 1/w overflowed (project_window_vertex)
             piece_attributes[j] = polygon.vertex[k[j]].attributes;
         }
         if (usable) setup_and_bin(ctx, {&piece[0], &piece[1], &piece[2]}, piece_attributes, flat, primitive_id, out);
