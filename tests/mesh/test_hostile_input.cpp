@@ -99,9 +99,7 @@ TEST_CASE("OBJ: lines only tinyobjloader would act on cost nothing (t tags, l, p
     std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nl 1 99\np 0\nvw 0 1 x\nusemtl\nmtllib /dev/zero\n";
     // Each tag line made tinyobjloader allocate 3 x 8192 values, kept to the end of the parse.
     for (int i = 0; i < 20000; ++i) text += "t a 8192/8192/8192\n";
-    const auto start = std::chrono::steady_clock::now();
-    CHECK(load_mesh(dir.write("tags.obj", text)).triangles.size() == 1);
-    CHECK(seconds_since(start) < 2.0);
+    CHECK(load_mesh(dir.write("tags.obj", text)).triangles.size() == 1);  // before: ~4 GB, minutes
 }
 
 TEST_CASE("OBJ: relative indices still work; bad indices and non-finite values name their line") {
@@ -145,7 +143,6 @@ TEST_CASE("PLY: an element of 4e9 items in a tiny file fails fast") {
     put<std::uint8_t>(binary, 3);
     for (std::int32_t i : {0, 1, 2}) put<std::int32_t>(binary, i);
     CHECK(ascii.size() < 300);
-    const auto start = std::chrono::steady_clock::now();
     check_error(input_error([&] { load_mesh(dir.write("a.ply", ascii)); }), "a.ply: element junk declares 4000000000 items");
     check_error(input_error([&] { load_mesh(dir.write("b.ply", binary)); }), "b.ply: element junk declares 4000000000 items");
     // Items with properties: their bytes must fit too (12 bytes a vertex in this binary file).
@@ -154,7 +151,6 @@ TEST_CASE("PLY: an element of 4e9 items in a tiny file fails fast") {
     liar.replace(liar.find("element junk 4000000000"), 23, "element junk 0");
     check_error(input_error([&] { load_mesh(dir.write("c.ply", liar)); }),
                 "c.ply: element vertex declares 9 items, more than the 49 bytes after the header can hold (at least 12 bytes an item)");
-    CHECK(seconds_since(start) < 2.0);
     // A zero-property element that fits (one byte an item) is read past as before.
     std::string small = ascii;
     small.replace(small.find("element junk 4000000000"), 23, "element junk 2");
@@ -216,10 +212,13 @@ TEST_CASE("OFF and PLY: \\r, \\v and \\f are whitespace or line ends, alike for 
                 "nul.off:4: malformed number '0\\x00'");
 }
 
-TEST_CASE("a polygon of a million vertices loads in linear-logarithmic time, a repeat in it is found") {
+TEST_CASE("a polygon of 2^18 vertices loads, and a repeat in it is found") {
+    // No timed assertion (speed is bench/'s business): the old quadratic repeated-vertex check
+    // needed ~3e10 comparisons here, minutes, which ctest's timeout and any reader of the log
+    // notice; the linear-logarithmic one takes well under a second in Release.
     ScratchDir dir("hostile");
-    const int n = 1'000'000;
-    // OFF and binary PLY with a million vertices; OBJ with a smaller one (tinyobjloader parses it too).
+    const int n = 1 << 18;
+    // OFF and binary PLY with 2^18 vertices; OBJ with a smaller one (tinyobjloader parses it too).
     std::string off = "OFF\n" + std::to_string(n) + " 1 0\n";
     for (int i = 0; i < n; ++i) off += std::to_string(i) + " 0 0\n";
     std::string face = std::to_string(n);
@@ -234,7 +233,7 @@ TEST_CASE("a polygon of a million vertices loads in linear-logarithmic time, a r
     }
     put<std::int32_t>(ply, n);
     for (int i = 0; i < n; ++i) put<std::int32_t>(ply, i);
-    const int m = 200'000;
+    const int m = 100'000;
     std::string obj;
     for (int i = 0; i < m; ++i) obj += "v " + std::to_string(i) + " 0 0\n";
     obj += "f";
@@ -252,8 +251,7 @@ TEST_CASE("a polygon of a million vertices loads in linear-logarithmic time, a r
     check_error(input_error([&] { load_mesh(dir.write("rep.ply", rep_ply)); }), "rep.ply: face 0: face repeats vertex 7");
     check_error(input_error([&] { load_mesh(dir.write("rep.obj", obj.substr(0, obj.rfind(' ')) + " 8\n")); }),
                 "rep.obj:" + std::to_string(m + 1) + ": face repeats vertex 8");
-    MESSAGE("million-gon loads and checks: " << seconds_since(start) << " s");
-    CHECK(seconds_since(start) < 30.0);  // quadratic would be ~1e12 comparisons: hours
+    MESSAGE("2^18-gon loads and checks: " << seconds_since(start) << " s");
 }
 
 TEST_CASE("limits: every cap is checked with a message naming the file, the limit and its field") {

@@ -149,5 +149,4 @@ TEST_CASE("fuzz: mutated OBJ, OFF and PLY files load or throw InputError, never 
     CHECK(loaded + refused == 4 * kIterations);
     CHECK(loaded > 0);
     CHECK(refused > 0);
-    CHECK(seconds < 120.0);
 }

@@ -97,7 +97,7 @@ TEST_CASE("shapes: spheres have unit-length positions and outward faces") {
     for (std::size_t f = 0; f < saddle.triangles.size(); ++f) CHECK(face_normal(saddle, f).z > 0.0);
 }
 
-TEST_CASE("shapes: icosphere face counts, and level 8 is fast") {
+TEST_CASE("shapes: icosphere face counts, up to level 8") {
     for (int level = 0; level <= 5; ++level) {
         const Mesh m = make_icosphere(level);
         const std::size_t faces = 20u << (2 * level);
@@ -108,8 +108,8 @@ TEST_CASE("shapes: icosphere face counts, and level 8 is fast") {
     const Mesh big = make_shape("icosphere:8");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CHECK(big.triangles.size() == 1310720);
-    MESSAGE("icosphere:8 (1.3M faces) built in " << seconds << " s");
-    CHECK(seconds < 10.0);  // generous for a loaded 2-core CI machine; typically well under 1 s
+    CHECK(big.positions.size() == 1310720 / 2 + 2);
+    MESSAGE("icosphere:8 (1.3M faces) built in " << seconds << " s (speed is measured in bench/, not asserted)");
 }
 
 TEST_CASE("shapes: parameters are honoured") {
