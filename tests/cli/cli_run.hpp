@@ -39,11 +39,10 @@ struct Run {
     std::string output;  // stdout and stderr together
 };
 
-// Runs `baryviz <arguments>` through the shell.
-inline Run run_baryviz(const std::string& arguments) {
-    const std::string command = std::string("'") + BARYVIZ_CLI_PATH + "' " + arguments + " 2>&1";
+// Runs a shell command line, stdout and stderr together.
+inline Run run_shell(const std::string& command) {
     Run run;
-    FILE* pipe = ::popen(command.c_str(), "r");
+    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
     REQUIRE(pipe != nullptr);
     char buffer[4096];
     std::size_t n;
@@ -51,6 +50,11 @@ inline Run run_baryviz(const std::string& arguments) {
     const int raw = ::pclose(pipe);
     run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
     return run;
+}
+
+// Runs `baryviz <arguments>` through the shell.
+inline Run run_baryviz(const std::string& arguments) {
+    return run_shell(std::string("'") + BARYVIZ_CLI_PATH + "' " + arguments);
 }
 
 inline std::string quote(const std::string& path) { return "'" + path + "'"; }

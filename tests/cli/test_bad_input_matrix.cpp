@@ -30,16 +30,7 @@ using baryviz::test::ScratchDir;
 std::string timeout_prefix() { return "timeout 60 "; }
 
 Run run_cli(const std::string& arguments) {
-    const std::string command = timeout_prefix() + "'" + BARYVIZ_CLI_PATH + "' " + arguments + " </dev/null 2>&1";
-    Run run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    char buffer[4096];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) run.output.append(buffer, n);
-    const int raw = ::pclose(pipe);
-    run.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return run;
+    return baryviz::test::run_shell(timeout_prefix() + "'" + BARYVIZ_CLI_PATH + "' " + arguments + " </dev/null");
 }
 
 std::string read_all(const std::string& path) {

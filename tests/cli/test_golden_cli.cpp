@@ -249,17 +249,7 @@ TEST_CASE("golden cli: --shard 0/2 and 1/2 cover every case once; the environmen
     const std::string status_file = g.root.file("shard-status");
     const std::string prefix = "TEST_SHARD_INDEX=1 TEST_TOTAL_SHARDS=2 TEST_SHARD_STATUS_FILE=" + quote(status_file) + " ";
     const std::string cli = std::string("'") + BARYVIZ_CLI_PATH + "'";
-    auto shell = [&](const std::string& command) {
-        Run r;
-        FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-        REQUIRE(pipe != nullptr);
-        char buffer[4096];
-        std::size_t n;
-        while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, n);
-        const int raw = ::pclose(pipe);
-        r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        return r;
-    };
+    const auto shell = baryviz::test::run_shell;
     const Run by_env = shell(prefix + cli + " golden check " + quote(g.dir) + " --output " + quote(g.out));
     CHECK(by_env.status == 0);
     CHECK(by_env.output == g.run("check", "--shard 1/2").output);

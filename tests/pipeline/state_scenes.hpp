@@ -3,6 +3,8 @@
 // polygon offset), shared by tests/pipeline/test_render_state_ops.cpp and, through the same
 // vertices and state, tests/gl/test_state_vs_reference.cpp: window-space triangles drawn with a
 // constant-colour fragment functor over a cleared framebuffer.
+#include "window_triangles.hpp"
+
 #include "baryviz/pipeline/draw.hpp"
 
 #include <glm/glm.hpp>
@@ -11,19 +13,6 @@
 #include <vector>
 
 namespace baryviz::test {
-
-// Window-space input (x, y in pixels, origin bottom-left, z the window depth in [0, 1]) as clip
-// coordinates with w = 1; exact for coordinates on the 1/256 grid when the sides are powers of 2.
-struct StateVertexShader {
-    using Input = glm::vec3;
-    using Output = ShaderVertex<>;
-    float width, height;
-    Output operator()(const glm::vec3& p) const {
-        Output o;
-        o.position = glm::vec4(p.x * (2.0f / width) - 1.0f, p.y * (2.0f / height) - 1.0f, p.z * 2.0f - 1.0f, 1.0f);
-        return o;
-    }
-};
 
 // gl_FragColor = color.
 struct ConstantColor {
@@ -50,7 +39,7 @@ inline void draw_constant(Framebuffer& fb, const RenderState& state, const std::
                           const glm::vec4& color) {
     std::vector<std::uint32_t> indices(vertices.size());
     for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<std::uint32_t>(i);
-    draw(fb, state, StateVertexShader{static_cast<float>(fb.width()), static_cast<float>(fb.height())},
+    draw(fb, state, WindowSpaceVertexShader{static_cast<float>(fb.width()), static_cast<float>(fb.height())},
          ConstantColor{color}, std::span<const glm::vec3>(vertices), std::span<const std::uint32_t>(indices));
 }
 
