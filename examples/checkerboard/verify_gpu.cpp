@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
         std::filesystem::create_directories(out);
         baryviz::write_png((out / "reference.png").string(), reference);
         baryviz::write_png((out / "gpu.png").string(), gpu);
-        baryviz::write_png((out / "error_mask.png").string(), c.error_mask);
+        baryviz::write_png((out / "error_mask.png").string(), c.error_mask());
 
         std::uint64_t differing_at_all = 0;
         for (const std::uint64_t n : c.histogram) differing_at_all += n;

@@ -215,7 +215,7 @@ int run_compare(int argc, char** argv) {
     }
     if (args.has("--heatmap")) {
         const std::string path = args.get("--heatmap");
-        write_png(path, verdict.comparison.error_mask);
+        write_png(path, verdict.comparison.error_mask());
         written.push_back("error mask written to " + path);
     }
     if (args.has("--json")) {

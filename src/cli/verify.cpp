@@ -209,7 +209,7 @@ int run_verify(int argc, char** argv) {
             DiffImageOptions look;
             look.crop_scale = 4;
             write_png(stem + "-diff.png", diff_image(reference, row.verdict->comparison.map, look));
-            write_png(stem + "-heatmap.png", row.verdict->comparison.error_mask);
+            write_png(stem + "-heatmap.png", row.verdict->comparison.error_mask());
         }
     }
     const std::uint64_t hidden = visibility_differences(renderer, base);

@@ -221,7 +221,7 @@ private:
         reference_ = reference_image(scene_, mode(), camera());
         const gl::Tolerance tolerance = gl::default_tolerance(mode().name);
         const gl::Verdict v = gl::judge(reference_, gl_image, tolerance);
-        difference_ = v.comparison.error_mask;
+        difference_ = v.comparison.error_mask();
         display_ = Display::difference;
         const CompareResult& c = v.comparison;
         std::cout << "reference (" << mode().name << "): " << c.differing_pixels << " pixels differ, max "

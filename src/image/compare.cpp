@@ -68,8 +68,10 @@ struct IntegerRules {
         const int d = std::abs(int{a} - int{b});
         return {static_cast<double>(d), static_cast<Sum>(d)};
     }
+    // d = difference(a, b).absolute, which the caller has computed already.
+    static bool equal_given(Channel, Channel, double d, const CompareOptions& o) { return d <= o.threshold; }
     static bool equal_within(Channel a, Channel b, const CompareOptions& o) {
-        return difference(a, b).absolute <= o.threshold;
+        return equal_given(a, b, difference(a, b).absolute, o);
     }
     static double value(Channel v) { return static_cast<double>(v); }
 };
@@ -108,14 +110,17 @@ struct FloatRules {
         const double scale = std::max(std::fabs(static_cast<double>(a)), std::fabs(static_cast<double>(b)));
         return std::isfinite(d) && scale > 0.0 ? d / scale : kInfinity;
     }
-    static bool equal_within(float a, float b, const CompareOptions& o) {
-        const double d = difference(a, b).absolute;
+    // d = difference(a, b).absolute, which the caller has computed already.
+    static bool equal_given(float a, float b, double d, const CompareOptions& o) {
         if (d <= o.threshold) return true;
         if (!std::isfinite(d)) return false;
         if (d <= o.relative_threshold * std::max(std::fabs(static_cast<double>(a)), std::fabs(static_cast<double>(b)))) {
             return true;
         }
         return ulp_distance(a, b) <= o.ulp_threshold;
+    }
+    static bool equal_within(float a, float b, const CompareOptions& o) {
+        return equal_given(a, b, difference(a, b).absolute, o);
     }
     static double value(float v) { return static_cast<double>(v); }
 };
@@ -148,10 +153,6 @@ bool matches_in_window(const Channel* value, const RgbaImage<Channel>& image, in
     return false;
 }
 
-void set_pixel(ImageRGBA8& image, int x, int row, const std::array<std::uint8_t, 4>& color) {
-    std::memcpy(image.at(x, row), color.data(), 4);
-}
-
 template <class Rules, class Channel>
 void check_inputs(const RgbaImage<Channel>& a, const RgbaImage<Channel>& b, const CompareOptions& options) {
     if (a.width != b.width || a.height != b.height) {
@@ -182,7 +183,6 @@ CompareResult compare_typed(const RgbaImage<Channel>& a, const RgbaImage<Channel
     result.pixel_count = static_cast<std::uint64_t>(a.width) * static_cast<std::uint64_t>(a.height);
     result.bitwise_equal = a.pixels.size() == b.pixels.size() &&
                            std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(Channel)) == 0;
-    result.error_mask = ImageRGBA8(a.width, a.height);
     DifferenceMap& map = result.map;
     map.width = a.width;
     map.height = a.height;
@@ -216,7 +216,7 @@ CompareResult compare_typed(const RgbaImage<Channel>& a, const RgbaImage<Channel
                             std::max(result.max_ulp_difference[c], Rules::ulp_distance(pa[c], pb[c]));
                     }
                 }
-                if (within_threshold && !Rules::equal_within(pa[c], pb[c], options)) within_threshold = false;
+                if (within_threshold && !Rules::equal_given(pa[c], pb[c], d.absolute, options)) within_threshold = false;
             }
             if (max_difference > 0.0) {
                 const int bucket = bucket_of(map.buckets, max_difference);
@@ -225,7 +225,6 @@ CompareResult compare_typed(const RgbaImage<Channel>& a, const RgbaImage<Channel
             }
             if (within_threshold) {
                 map.classes[index] = max_difference > 0.0 ? PixelClass::within_threshold : PixelClass::equal;
-                set_pixel(result.error_mask, x, row, kMaskEqual);
                 continue;
             }
             ++result.differing_pixels;
@@ -238,7 +237,6 @@ CompareResult compare_typed(const RgbaImage<Channel>& a, const RgbaImage<Channel
             const bool explained = radius > 0 && matches_in_window<Rules>(pa, b, x, row, radius, options) &&
                                    matches_in_window<Rules>(pb, a, x, row, radius, options);
             map.classes[index] = explained ? PixelClass::explained_by_position : PixelClass::unexplained;
-            set_pixel(result.error_mask, x, row, explained ? kMaskPositionDeviation : kMaskDifferent);
             if (!explained) ++result.unexplained_pixels;
             if (result.first_differing_pixels.size() < static_cast<std::size_t>(options.max_listed_pixels)) {
                 DifferingPixel p;
@@ -273,6 +271,18 @@ CompareResult compare_typed(const RgbaImage<Channel>& a, const RgbaImage<Channel
 }
 
 }  // namespace
+
+ImageRGBA8 CompareResult::error_mask() const {
+    ImageRGBA8 mask = ImageRGBA8::uninitialized(map.width, map.height);
+    for (std::size_t i = 0; i < map.classes.size(); ++i) {
+        const PixelClass c = map.classes[i];
+        const auto& color = c == PixelClass::unexplained             ? kMaskDifferent
+                            : c == PixelClass::explained_by_position ? kMaskPositionDeviation
+                                                                     : kMaskEqual;
+        std::memcpy(mask.pixels.data() + 4 * i, color.data(), 4);
+    }
+    return mask;
+}
 
 std::string channel_value_text(double value, ChannelFormat format) {
     return format == ChannelFormat::float32 ? float_text(static_cast<float>(value)) : number_text(value);

@@ -43,8 +43,9 @@ ImageRGBA8 edge_image(int width, int height, int edge) {
 
 int count_mask(const CompareResult& r, Color color) {
     int n = 0;
-    for (int row = 0; row < r.error_mask.height; ++row) {
-        for (int x = 0; x < r.error_mask.width; ++x) n += get(r.error_mask, x, row) == color ? 1 : 0;
+    const ImageRGBA8 mask = r.error_mask();
+    for (int row = 0; row < mask.height; ++row) {
+        for (int x = 0; x < mask.width; ++x) n += get(mask, x, row) == color ? 1 : 0;
     }
     return n;
 }
@@ -65,8 +66,8 @@ TEST_CASE("compare: identical images") {
     CHECK(r.first_differing_pixels.empty());
     CHECK(r.max_abs_difference == std::array<double, 4>{0, 0, 0, 0});
     for (auto count : r.histogram) CHECK(count == 0);
-    CHECK(r.error_mask.width == 6);
-    CHECK(r.error_mask.height == 5);
+    CHECK(r.error_mask().width == 6);
+    CHECK(r.error_mask().height == 5);
     CHECK(count_mask(r, baryviz::kMaskEqual) == 30);
 }
 
@@ -107,7 +108,7 @@ TEST_CASE("compare: a single changed pixel") {
     CHECK_FALSE(p.explained_by_position);
     CHECK(r.unexplained_pixels == 1);
     CHECK_FALSE(r.within_tolerance());
-    CHECK(get(r.error_mask, 3, 1) == baryviz::kMaskDifferent);
+    CHECK(get(r.error_mask(), 3, 1) == baryviz::kMaskDifferent);
     CHECK(count_mask(r, baryviz::kMaskEqual) == 19);
 }
 
@@ -154,7 +155,7 @@ TEST_CASE("compare: an edge moved by one pixel is explained by P=1, not by P=0")
     CHECK(strict.unexplained_pixels == 6);
     CHECK_FALSE(strict.within_tolerance());
     CHECK(count_mask(strict, baryviz::kMaskDifferent) == 6);
-    CHECK(get(strict.error_mask, 4, 0) == baryviz::kMaskDifferent);
+    CHECK(get(strict.error_mask(), 4, 0) == baryviz::kMaskDifferent);
 
     CompareOptions options;
     options.position_tolerance = 1;
@@ -165,7 +166,7 @@ TEST_CASE("compare: an edge moved by one pixel is explained by P=1, not by P=0")
     CHECK(loose.within_tolerance());
     CHECK(count_mask(loose, baryviz::kMaskPositionDeviation) == 6);
     CHECK(count_mask(loose, baryviz::kMaskEqual) == 42);
-    for (int row = 0; row < 6; ++row) CHECK(get(loose.error_mask, 4, row) == baryviz::kMaskPositionDeviation);
+    for (int row = 0; row < 6; ++row) CHECK(get(loose.error_mask(), 4, row) == baryviz::kMaskPositionDeviation);
     REQUIRE_FALSE(loose.first_differing_pixels.empty());
     CHECK(loose.first_differing_pixels[0].explained_by_position);
 
@@ -185,11 +186,11 @@ TEST_CASE("compare: a missing or extra feature is never explained by position (b
     // A has the dot: A's white pixel has no match in B.
     const CompareResult extra = baryviz::compare_images(dot, black, options);
     CHECK(extra.unexplained_pixels == 1);
-    CHECK(get(extra.error_mask, 2, 2) == baryviz::kMaskDifferent);
+    CHECK(get(extra.error_mask(), 2, 2) == baryviz::kMaskDifferent);
     // B has the dot: A's black pixel matches B's neighbours, but B's white pixel has no match in A.
     const CompareResult missing = baryviz::compare_images(black, dot, options);
     CHECK(missing.unexplained_pixels == 1);
-    CHECK(get(missing.error_mask, 2, 2) == baryviz::kMaskDifferent);
+    CHECK(get(missing.error_mask(), 2, 2) == baryviz::kMaskDifferent);
 }
 
 TEST_CASE("compare: the window is clipped at the image border") {

@@ -121,8 +121,9 @@ struct CompareResult {
 
     // Every pixel's class and magnitude (difference_map.hpp), for diff images.
     DifferenceMap map;
-    // Same size as the inputs: kMaskEqual, kMaskPositionDeviation or kMaskDifferent per pixel.
-    ImageRGBA8 error_mask;
+    // The flat error mask, drawn from `map`: the inputs' size, kMaskEqual (equal or within the
+    // threshold), kMaskPositionDeviation or kMaskDifferent per pixel.
+    ImageRGBA8 error_mask() const;
 };
 
 // A channel value of a DifferingPixel for messages: levels as integers ("4660"), a float
