@@ -261,20 +261,49 @@ const RenderMode& render_mode_by_name(std::string_view name) {
     throw InputError("unknown mode '" + std::string(name) + "' (modes: " + names + ")");
 }
 
+namespace {
+
+// A framebuffer of the scene's size, format and samples, cleared to its background (a
+// single-sample one allocated and cleared in one parallel pass: first touch by the clearing
+// threads).
+Framebuffer scene_framebuffer(const Scene& scene, ColorFormat format) {
+    if (scene.samples > 1) {
+        Framebuffer fb(scene.width, scene.height, format, scene.samples);
+        fb.clear(scene.background, 1.0f, scene.state.threads);
+        return fb;
+    }
+    return Framebuffer(scene.width, scene.height, scene.background, 1.0f, scene.state.threads, format);
+}
+
+bool fits_scene(const Framebuffer& fb, const Scene& scene, ColorFormat format) {
+    const bool multisampled = scene.samples > 1;
+    return fb.width() == scene.width && fb.height() == scene.height && fb.format() == format &&
+           fb.multisampled() == multisampled && (!multisampled || fb.samples() == scene.samples);
+}
+
+}  // namespace
+
 Framebuffer render(const Scene& scene, const RenderMode& mode, ColorFormat format) {
     validate_scene(scene, mode);
     PreparedScene p;
     prepare(p, scene);
     validate_scene(p.scene, mode);  // now with the element counts
-    if (scene.samples > 1) {
-        Framebuffer fb(scene.width, scene.height, format, scene.samples);
-        fb.clear(scene.background, 1.0f, scene.state.threads);
-        mode.draw(p.scene, scene_camera(p.scene), fb);
-        return fb;
-    }
-    Framebuffer fb(scene.width, scene.height, scene.background, 1.0f, scene.state.threads, format);
+    Framebuffer fb = scene_framebuffer(scene, format);
     mode.draw(p.scene, scene_camera(p.scene), fb);
     return fb;
+}
+
+void render_into(const Scene& scene, const RenderMode& mode, Framebuffer& fb, ColorFormat format) {
+    validate_scene(scene, mode);
+    PreparedScene p;
+    prepare(p, scene);
+    validate_scene(p.scene, mode);
+    if (fits_scene(fb, scene, format)) {
+        fb.clear(scene.background, 1.0f, scene.state.threads);
+    } else {
+        fb = scene_framebuffer(scene, format);
+    }
+    mode.draw(p.scene, scene_camera(p.scene), fb);
 }
 
 namespace {

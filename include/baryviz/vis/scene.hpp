@@ -186,6 +186,12 @@ DataColoring data_coloring(const Scene& scene, const ElementData& displayed);
 // RGBA8 pixels are those values through unorm8_from_float), and its depth buffer is the same.
 Framebuffer render(const Scene& scene, const RenderMode& mode, ColorFormat format = ColorFormat::rgba8);
 
+// render() into a framebuffer the caller keeps between frames (`render --repeat`, the gallery,
+// `golden check`): when `fb` already has the scene's size, format and sample count it is only
+// cleared, so no memory is allocated or faulted in anew; otherwise it is replaced by one that
+// has. The pixels are render()'s, bit for bit.
+void render_into(const Scene& scene, const RenderMode& mode, Framebuffer& fb, ColorFormat format = ColorFormat::rgba8);
+
 // render() read back in PNG layout, with the colour bar appended when scene.colorbar is set
 // (colorbar.hpp); the image is then wider than scene.width.
 ImageRGBA8 render_image(const Scene& scene, const RenderMode& mode);
