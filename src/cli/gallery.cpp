@@ -159,7 +159,7 @@ std::vector<GalleryMesh> builtin_meshes(int threads) {
         {"icosphere:2", false, "Icosphere (level 2)"},
         {"bumpy-sphere:3,0.15", false, "Bumpy sphere"},
         {"torus:1,0.4,32,16", true, "Torus"},
-        {"genus2", true, "Genus-2 surface"},
+        {"genus2:1", true, "Genus-2 surface (k = 1: coarse enough that flat, Gouraud and vertex-flat differ at 320 px)"},
         {"saddle:12", true, "Saddle z = (x^2 - y^2)/2"},
         {"cylinder:1,2,24,6", true, "Open cylinder"},
         {"cube:3", true, "Cube"},
