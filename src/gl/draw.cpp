@@ -151,6 +151,24 @@ void apply_render_state(const RenderState& s) {
     glBlendColor(s.blend_constant.r, s.blend_constant.g, s.blend_constant.b, s.blend_constant.a);
     glColorMask(b.write_mask.r ? GL_TRUE : GL_FALSE, b.write_mask.g ? GL_TRUE : GL_FALSE,
                 b.write_mask.b ? GL_TRUE : GL_FALSE, b.write_mask.a ? GL_TRUE : GL_FALSE);
+    // Multisample shading state (render_state.hpp): alpha-to-coverage and glMinSampleShading (GL
+    // 4.0); both act only on a multisampled target, as the reference's.
+    if (s.alpha_to_coverage) {
+        glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    } else {
+        glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    }
+    if (epoxy_gl_version() >= 40) {
+        if (s.min_sample_shading > 0.0f) {
+            glEnable(GL_SAMPLE_SHADING);
+            glMinSampleShading(s.min_sample_shading);
+        } else {
+            glDisable(GL_SAMPLE_SHADING);
+        }
+    } else if (s.min_sample_shading > 0.0f) {
+        throw InputError("min sample shading needs OpenGL 4.0 (glMinSampleShading), the context has " +
+                         std::to_string(epoxy_gl_version()));
+    }
 }
 
 void clear(const glm::vec4& color, float depth, std::uint8_t stencil) {

@@ -26,6 +26,7 @@ void validate_render_state(const RenderState& state, const Framebuffer& fb) {
     if (!std::isfinite(state.polygon_offset.factor) || !std::isfinite(state.polygon_offset.units)) {
         throw InputError("polygon offset factor and units must be finite");
     }
+    if (std::isnan(state.min_sample_shading)) throw InputError("min sample shading must be a number in [0, 1], got NaN");
     if (state.threads < 0) throw InputError("thread count must be 0 (automatic) or positive");
 }
 

@@ -15,7 +15,7 @@
 // lying exactly on it is covered by exactly one of them, as a pixel centre is: coverage is
 // watertight per sample (tests/pipeline/test_msaa_coverage.cpp).
 //
-// Does NOT: decide where the fragment shader is evaluated (the pixel centre: tile_raster.hpp),
+// Does NOT: decide where the fragment shader is evaluated (centre, centroid or sample: tile_raster.hpp),
 // nor test or write samples (fragment_ops.hpp), nor resolve them (framebuffer.hpp).
 //
 // Limits: the offsets add |A|·2^(bits−1) + |B|·2^(bits−1) to an edge value's magnitude; the

@@ -159,6 +159,24 @@ struct RenderState {
     BlendState blend;                     // of the one colour target
     glm::vec4 blend_constant{0.0f};       // glBlendColor
 
+    // Multisampled framebuffers only (GL 4.6 §14.3.1: with one sample, neither has any effect).
+    //
+    // glEnable(GL_SAMPLE_SHADING) + glMinSampleShading(v) (§14.9.3.1): 0 is disabled (GL's
+    // default). The shader runs once per covered sample (shader.hpp, "Multisample shading") when
+    // ceil(v · N) > 1 for N samples -- Mesa's count of invocations per fragment -- and once per
+    // pixel otherwise: GL asks for at least ceil(v · N) distinct invocations and lets an
+    // implementation run more, and the reference, like llvmpipe (lp_state_fs.c: min_samples is 1
+    // or every sample), runs all N. v is clamped to [0, 1] as GL clamps it; NaN is an InputError.
+    float min_sample_shading = 0.0f;
+    // glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE) (§17.3.1): the alpha a of the shader's colour (as the
+    // shader wrote it, before any clamping or conversion) keeps sample s of the N when
+    // a > s / N -- the first ceil(a · N) samples for a in [0, 1]: none at 0, sample 0 alone up to
+    // 1/N, all N above (N − 1)/N; NaN keeps none. GL leaves the mapping to the implementation;
+    // this one is llvmpipe's (lp_state_fs.c, lp_build_sample_alpha_to_coverage), measured sample
+    // for sample by tests/gl/test_msaa_shading_vs_reference.cpp. No dithering. ANDed with the
+    // coverage before late tests; the colour's alpha is written unchanged.
+    bool alpha_to_coverage = false;
+
     // Square screen tiles, in pixels; an even number from kMinTileSize to kMaxTileSize. The
     // image does not depend on it, only the speed does.
     int tile_size = 64;
@@ -167,5 +185,12 @@ struct RenderState {
     // does not depend on it.
     int threads = 0;
 };
+
+// Whether RenderState::min_sample_shading `v` makes a draw on `samples` samples shade per
+// sample: ceil(clamp(v, 0, 1) · samples) > 1 (NaN: no; validate_render_state rejects it).
+constexpr bool min_sample_shading_per_sample(float v, int samples) {
+    const float c = v > 1.0f ? 1.0f : v;
+    return c * static_cast<float>(samples) > 1.0f;
+}
 
 }  // namespace baryviz

@@ -128,6 +128,14 @@ struct Fragment {
     std::uint32_t primitive_id;           // gl_PrimitiveID: index of the triangle in the draw
     int lane;                             // position in the quad, 0..3
     const Fragment* quad;                 // the quad's four fragments
+
+    // Multisampling's built-ins (GLSL 4.60 §7.1.2), written only by the multisample raster path
+    // (tile_raster.hpp, shade_quad_multisample); on a single-sample framebuffer they keep these
+    // values, GL's for a single-sample target (the single-sample path never writes them):
+    std::uint32_t sample_mask_in = 1;       // gl_SampleMaskIn[0]: bit s for each covered sample s
+                                            //   of this fragment (per-sample shading: its own bit)
+    int sample_id = 0;                      // gl_SampleID (0 unless shaded per sample)
+    glm::vec2 sample_position{0.5f, 0.5f};  // gl_SamplePosition, in the pixel, [0, 1)
 };
 
 // --- Derivatives (GLSL 4.50 §8.14.1) ---------------------------------------------------------
@@ -330,6 +338,73 @@ constexpr bool fragment_shader_early_fragment_tests() {
     }
 }
 
+// --- Multisample shading (GL 4.6 §14.3.1, §14.9.3; GLSL 4.60 §4.5, §7.1.2) ----------------------
+// On a MULTISAMPLED framebuffer a fragment shader may ask, by traits, where and how often it
+// runs; on a single-sample framebuffer every trait below is ignored and the shader runs once per
+// pixel at its centre, as before.
+//
+//   static constexpr Interpolation interpolation = Interpolation::centroid;  // or ::sample
+//
+// is GLSL's `centroid` or `sample` qualifier on EVERY smooth and noperspective varying of the
+// shader (and on barycentric / barycentric_noperspective): one qualifier per shader, not per
+// varying as in GLSL (split a shader's varyings into two draws if they need two).
+//   * center (the default): the pixel centre, GL's default without a qualifier;
+//   * centroid: the pixel centre when every sample of the pixel is covered, else the covered
+//     sample of lowest index (GL leaves "any location within the pixel and the primitive"; this
+//     is llvmpipe's rule, lp_bld_interp.c calc_centroid_offsets, and measured equal by
+//     tests/gl/test_msaa_shading_vs_reference.cpp). gl_FragCoord stays at the pixel centre;
+//     helper lanes (no covered sample) are evaluated at their centre;
+//   * sample: per-sample shading (below).
+//
+//   static constexpr bool per_sample = true;
+//
+// is a shader that reads gl_SampleID or gl_SamplePosition (GLSL makes such a shader run per
+// sample). So does RenderState::min_sample_shading (glMinSampleShading). Shaded PER SAMPLE, the
+// shader runs once for every covered sample that passes the early tests (with late tests, every
+// covered sample), in sample order, each invocation a quad of its own: the four lanes evaluated at
+// that sample's position in their pixels (helper lanes where the lane's pixel does not cover
+// that sample), every varying, the barycentrics and gl_FragCoord (x + p_x, y + p_y, the depth at
+// the sample) there, whatever `interpolation` says; Fragment::sample_id is the sample,
+// sample_position its position (snapped to the sub-pixel grid, as coverage is), and
+// sample_mask_in only its own bit (GLSL 4.60 §7.1.2). Its colour goes to that sample only.
+//
+//   static constexpr bool writes_sample_mask = true;
+//   FragmentResult operator()(const Fragment<V>& in, glm::vec4& color, std::uint32_t& sample_mask) const;
+//   // (with writes_depth too: (in, color, frag_depth, sample_mask))
+//
+// is GLSL's gl_SampleMask[0] output: the mask starts as all ones (GLSL leaves the bits a shader
+// does not write undefined), and the samples written are the covered ones that passed AND bit s
+// of the mask (GL 4.6 §17.3.1); shaded per sample, only the invocation's own bit counts. It is
+// applied before late tests, so a sample it removes is neither tested nor updates stencil.
+// Ignored on a single-sample framebuffer, as alpha-to-coverage is (render_state.hpp).
+enum class Interpolation : std::uint8_t { center, centroid, sample };
+
+template <class FS>
+constexpr Interpolation fragment_shader_interpolation() {
+    if constexpr (requires { FS::interpolation; }) {
+        return FS::interpolation;
+    } else {
+        return Interpolation::center;
+    }
+}
+// Whether the shader runs per sample on a multisampled framebuffer whatever the state says: it
+// declares per_sample = true or interpolation = Interpolation::sample.
+template <class FS>
+constexpr bool fragment_shader_per_sample() {
+    if constexpr (requires { FS::per_sample; }) {
+        if (FS::per_sample) return true;
+    }
+    return fragment_shader_interpolation<FS>() == Interpolation::sample;
+}
+template <class FS>
+constexpr bool fragment_shader_writes_sample_mask() {
+    if constexpr (requires { FS::writes_sample_mask; }) {
+        return FS::writes_sample_mask;
+    } else {
+        return false;
+    }
+}
+
 // A fragment stage for fragments of `Vertex` (the last vertex-processing stage's Output). It
 // returns exactly FragmentResult: a functor returning bool (or anything that converts to it) is
 // rejected, not reinterpreted. One that declares writes_depth takes the depth as a third
@@ -344,14 +419,53 @@ concept DepthWritingFragmentStage =
         { fs(f, color, frag_depth) } -> std::same_as<FragmentResult>;
     };
 template <class FS, class Vertex>
-concept FragmentStage = (!fragment_shader_writes_depth<FS>() && ColorOnlyFragmentStage<FS, Vertex>) ||
-                        (fragment_shader_writes_depth<FS>() && DepthWritingFragmentStage<FS, Vertex>);
+concept MaskWritingFragmentStage = requires(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color, std::uint32_t& mask) {
+    { fs(f, color, mask) } -> std::same_as<FragmentResult>;
+};
+template <class FS, class Vertex>
+concept DepthAndMaskWritingFragmentStage =
+    requires(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color, float& frag_depth, std::uint32_t& mask) {
+        { fs(f, color, frag_depth, mask) } -> std::same_as<FragmentResult>;
+    };
+template <class FS, class Vertex>
+concept FragmentStage =
+    (!fragment_shader_writes_sample_mask<FS>() &&
+     ((!fragment_shader_writes_depth<FS>() && ColorOnlyFragmentStage<FS, Vertex>) ||
+      (fragment_shader_writes_depth<FS>() && DepthWritingFragmentStage<FS, Vertex>))) ||
+    (fragment_shader_writes_sample_mask<FS>() &&
+     ((!fragment_shader_writes_depth<FS>() && MaskWritingFragmentStage<FS, Vertex>) ||
+      (fragment_shader_writes_depth<FS>() && DepthAndMaskWritingFragmentStage<FS, Vertex>)));
 
 // Runs fragment shader `fs` on `f`: `frag_depth` (gl_FragCoord.z on entry) is passed to a shader
-// that writes depth and left alone for any other.
+// that writes depth and left alone for any other; `sample_mask` (all ones on entry) to one that
+// writes gl_SampleMask.
+template <class FS, class Vertex>
+FragmentResult run_fragment_shader(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color, float& frag_depth,
+                                   std::uint32_t& sample_mask) {
+    if constexpr (fragment_shader_writes_sample_mask<FS>()) {
+        if constexpr (fragment_shader_writes_depth<FS>()) {
+            return fs(f, color, frag_depth, sample_mask);
+        } else {
+            (void)frag_depth;
+            return fs(f, color, sample_mask);
+        }
+    } else if constexpr (fragment_shader_writes_depth<FS>()) {
+        (void)sample_mask;
+        return fs(f, color, frag_depth);
+    } else {
+        (void)frag_depth;
+        (void)sample_mask;
+        return fs(f, color);
+    }
+}
+// The same where no sample mask counts (single-sample targets, points and lines): a shader that
+// writes one gets a mask it writes into and that is then ignored.
 template <class FS, class Vertex>
 FragmentResult run_fragment_shader(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color, float& frag_depth) {
-    if constexpr (fragment_shader_writes_depth<FS>()) {
+    if constexpr (fragment_shader_writes_sample_mask<FS>()) {
+        std::uint32_t ignored = ~0u;
+        return run_fragment_shader(fs, f, color, frag_depth, ignored);
+    } else if constexpr (fragment_shader_writes_depth<FS>()) {
         return fs(f, color, frag_depth);
     } else {
         (void)frag_depth;

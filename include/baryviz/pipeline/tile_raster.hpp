@@ -18,13 +18,16 @@
 //   * on a multisampled framebuffer (Framebuffer::multisampled, chosen once per tile task, so
 //     the single-sample path's code is the same as without it): coverage per sample
 //     (multisample.hpp: the same edge functions and fill rule at each snapped sample position),
-//     over the triangle's bounds widened by one pixel; a pixel is shaded ONCE, at its centre
-//     (GL 4.6 §14.3.1's default without `centroid` or `sample` qualifiers: the varyings,
-//     gl_FragCoord and helper lanes exactly as single-sample), when any of its samples is
-//     covered and (with early tests) passed; each covered sample's depth is the depth plane at
-//     the sample position (§14.6.6), tested and written per sample, stencil per sample; the
-//     shader's colour goes to every covered sample that passed. gl_FragDepth, when written,
-//     is every sample's depth.
+//     over the triangle's bounds widened by one pixel; by default a pixel is shaded ONCE, at its
+//     centre (GL 4.6 §14.3.1's default without `centroid` or `sample` qualifiers: the varyings,
+//     gl_FragCoord and helper lanes exactly as single-sample), or at its centroid (the
+//     shader's Interpolation::centroid), when any of its samples is covered and (with early
+//     tests) passed; or, shaded per sample (shader.hpp, "Multisample shading"; RenderState::
+//     min_sample_shading), once per covered sample at that sample; each covered sample's depth
+//     is the depth plane at the sample position (§14.6.6), tested and written per sample,
+//     stencil per sample; the shader's colour goes to every covered sample that passed and that
+//     its gl_SampleMask and alpha-to-coverage keep (§17.3.1). gl_FragDepth, when written, is the
+//     depth of every sample the invocation writes.
 // Does NOT:
 //   * decide what a test or a write does (fragment_ops.hpp), nor which triangles reach the
 //     tile (primitive.hpp, bin.hpp);
@@ -284,19 +287,73 @@ void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, Fragmen
 
 // --- The multisample path ------------------------------------------------------------------------
 
+// What a multisampled draw decides once (rasterize_tile_multisample): the sample offsets, whether
+// the shader runs per sample (its traits or RenderState::min_sample_shading), alpha-to-coverage.
+struct MultisampleShading {
+    SampleOffsets so;
+    std::uint32_t all = 1;       // every sample of a pixel: (1 << count) - 1
+    bool per_sample = false;
+    bool alpha_to_coverage = false;
+    int subpixel_bits = 8;
+};
+
+// The alpha-to-coverage mask of alpha `a` at `count` samples (render_state.hpp,
+// RenderState::alpha_to_coverage): bit s when a > s / count (exact in float for 1, 2, 4, 8, 16).
+inline std::uint32_t alpha_to_coverage_mask(float a, int count) {
+    std::uint32_t mask = 0;
+    for (int s = 0; s < count; ++s) {
+        if (a > static_cast<float>(s) / static_cast<float>(count)) mask |= 1u << s;
+    }
+    return mask;
+}
+
+// The sample whose position `centroid` interpolation uses for a lane covering `cover` (not all
+// samples, not none): the covered sample of lowest index (shader.hpp, Interpolation).
+inline int centroid_sample(std::uint32_t cover) { return __builtin_ctz(cover); }
+
+// Fills lane `lane` of a quad at pixel (px, py): barycentrics and varyings from edge values `e`,
+// gl_FragCoord = (fx, fy, z, 1/w).
+template <class V>
+void fill_multisample_fragment(const SetupTriangle<V>& t, const std::array<std::int64_t, 3>& e, float fx, float fy,
+                               float z, Fragment<V>& f) {
+    constexpr std::size_t ns = smooth_count_v<V>;
+    constexpr std::size_t nn = float_count_v<typename V::NoPerspective>;
+    const SampleBarycentrics b = barycentrics_from_edges(e, t.inv_twice_area, t.inv_w);
+    if constexpr (ns > 0) {
+        std::array<float, ns> values;
+        interpolate_attributes(t.attributes, b.perspective[1], b.perspective[2], values.data(), 0, ns);
+        std::memcpy(&f.smooth, values.data(), sizeof(values));
+    }
+    if constexpr (nn > 0) {
+        std::array<float, nn> values;
+        interpolate_attributes(t.attributes, b.screen[1], b.screen[2], values.data(), ns, nn);
+        std::memcpy(&f.noperspective, values.data(), sizeof(values));
+    }
+    f.flat = t.flat;
+    f.barycentric = glm::vec3(b.perspective[0], b.perspective[1], b.perspective[2]);
+    f.barycentric_noperspective = glm::vec3(b.screen[0], b.screen[1], b.screen[2]);
+    f.frag_coord = glm::vec4(fx, fy, z < 0.0f ? sample_depth(t, b.screen[1], b.screen[2]) : z, static_cast<float>(b.inv_w));
+    f.front_facing = t.edges.counter_clockwise;
+    f.primitive_id = t.primitive_id;
+}
+
 // Shades the quad whose lane 0 is pixel (x, y) on a multisampled framebuffer: cover[lane] holds
 // the covered samples of each lane (bit s: sample s). The steps are shade_quad_as's, per sample:
-// early tests on each covered sample's own depth, the shader once per lane with a sample that
-// passed (or, with late tests, with any covered sample), then the tests (late) and writes of the
-// samples.
+// early tests on each covered sample's own depth; then, shaded per pixel, the shader once per
+// lane with a sample that passed (or, with late tests, with any covered sample), at the centre or
+// the centroid, its colour for every such sample; shaded per sample (ms.per_sample), once per
+// sample s with a lane that passed, the four lanes at sample s; then the sample mask and
+// alpha-to-coverage, the tests (late) and writes of the samples.
 // Cold: optimized for size and never inlined, so the multisample instances weigh as little as
 // possible in GCC's inlining of the single-sample ones.
 template <class V, class FS>
 [[gnu::noinline, gnu::cold]] void shade_quad_multisample(const SetupTriangle<V>& t, int x, int y,
                                               const std::array<std::uint32_t, kQuadLanes>& cover, FragmentOps& ops,
                                               const FS& fs, std::array<Fragment<V>, kQuadLanes>& quad,
-                                              const SampleOffsets& so) {
+                                              const MultisampleShading& ms) {
     constexpr bool derivatives = fragment_shader_uses_derivatives<FS>();
+    constexpr Interpolation where = fragment_shader_interpolation<FS>();
+    const SampleOffsets& so = ms.so;
     const bool early = ops.timing() == TestTiming::early;
     const bool late = ops.timing() == TestTiming::late;
     const bool facing = t.edges.counter_clockwise;
@@ -304,6 +361,7 @@ template <class V, class FS>
     std::array<std::array<float, kMaxSamples>, kQuadLanes> z{};
     std::array<std::uint32_t, kQuadLanes> passed = cover;
     unsigned shaded = 0;
+    std::uint32_t any_passed = 0;
     for (int lane = 0; lane < kQuadLanes; ++lane) {
         if (cover[lane] == 0) continue;
         const int px = x + lane_dx(lane), py = y + lane_dy(lane);
@@ -315,46 +373,20 @@ template <class V, class FS>
             if (early && !ops.sample_tests({px, py, s, z[lane][s], facing})) passed[lane] &= ~(1u << s);
         }
         if (passed[lane] != 0) shaded |= lane_bit(lane);
+        any_passed |= passed[lane];
     }
     if (shaded == 0) return;
-    constexpr std::size_t ns = smooth_count_v<V>;
-    constexpr std::size_t nn = float_count_v<typename V::NoPerspective>;
-    for (int lane = 0; lane < kQuadLanes; ++lane) {
-        if (!derivatives && !(shaded & lane_bit(lane))) continue;
+    // The tests (when late) and writes of lane `lane`'s samples in `write`, with the shader's
+    // verdict, colour and depth.
+    const auto finish = [&](int lane, std::uint32_t write, FragmentResult verdict, const glm::vec4& color,
+                            float frag_depth, std::uint32_t sample_mask) {
         const int px = x + lane_dx(lane), py = y + lane_dy(lane);
-        const SampleBarycentrics b = barycentrics_from_edges(edge_values_at_pixel(t.edges, px, py), t.inv_twice_area, t.inv_w);
-        Fragment<V>& f = quad[lane];
-        if constexpr (ns > 0) {
-            std::array<float, ns> values;
-            interpolate_attributes(t.attributes, b.perspective[1], b.perspective[2], values.data(), 0, ns);
-            std::memcpy(&f.smooth, values.data(), sizeof(values));
-        }
-        if constexpr (nn > 0) {
-            std::array<float, nn> values;
-            interpolate_attributes(t.attributes, b.screen[1], b.screen[2], values.data(), ns, nn);
-            std::memcpy(&f.noperspective, values.data(), sizeof(values));
-        }
-        f.flat = t.flat;
-        f.barycentric = glm::vec3(b.perspective[0], b.perspective[1], b.perspective[2]);
-        f.barycentric_noperspective = glm::vec3(b.screen[0], b.screen[1], b.screen[2]);
-        f.frag_coord = glm::vec4(static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f,
-                                 sample_depth(t, b.screen[1], b.screen[2]), static_cast<float>(b.inv_w));
-        f.front_facing = facing;
-        f.helper = cover[lane] == 0;
-        f.primitive_id = t.primitive_id;
-        f.lane = lane;
-        f.quad = quad.data();
-    }
-    for (int lane = 0; lane < kQuadLanes; ++lane) {
-        if (!(shaded & lane_bit(lane))) continue;
-        const Fragment<V>& f = quad[lane];
-        glm::vec4 color(0.0f);
-        float frag_depth = fragment_shader_writes_depth<FS>() ? f.frag_coord.z : 0.0f;
-        const FragmentResult verdict = run_fragment_shader(fs, f, color, frag_depth);
-        const int px = x + lane_dx(lane), py = y + lane_dy(lane);
+        std::uint32_t keep = write;
+        if constexpr (fragment_shader_writes_sample_mask<FS>()) keep &= sample_mask;
+        if (ms.alpha_to_coverage) keep &= alpha_to_coverage_mask(color.a, so.count);
         for (int s = 0; s < so.count; ++s) {
-            if (!(passed[lane] & (1u << s))) continue;
-            if (verdict == FragmentResult::discard) {
+            if (!(write & (1u << s))) continue;
+            if (verdict == FragmentResult::discard || !(keep & (1u << s))) {
                 // layout(early_fragment_tests): the tests' updates stay (GL 4.6 §15.2.4).
                 if (fragment_shader_early_fragment_tests<FS>() && early) {
                     ops.sample_write_depth_stencil({px, py, s, z[lane][s], facing});
@@ -369,6 +401,72 @@ template <class V, class FS>
             ops.sample_write(site, color);
             ops.sample_stencil_pass_update(site);
         }
+    };
+    if (!ms.per_sample) {
+        for (int lane = 0; lane < kQuadLanes; ++lane) {
+            if (!derivatives && !(shaded & lane_bit(lane))) continue;
+            const int px = x + lane_dx(lane), py = y + lane_dy(lane);
+            Fragment<V>& f = quad[lane];
+            const bool at_centroid = where == Interpolation::centroid && cover[lane] != 0 && cover[lane] != ms.all;
+            const auto e = at_centroid ? edge_values_at_sample(t.edges, px, py, so, centroid_sample(cover[lane]))
+                                       : edge_values_at_pixel(t.edges, px, py);
+            fill_multisample_fragment(t, e, static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f, -1.0f, f);
+            if (at_centroid) {
+                // gl_FragCoord stays at the centre.
+                const auto c = edge_values_at_pixel(t.edges, px, py);
+                f.frag_coord.z = sample_depth(t, static_cast<double>(c[1]) * t.inv_twice_area,
+                                              static_cast<double>(c[2]) * t.inv_twice_area);
+                f.frag_coord.w = static_cast<float>(barycentrics_from_edges(c, t.inv_twice_area, t.inv_w).inv_w);
+            }
+            f.helper = cover[lane] == 0;
+            f.lane = lane;
+            f.quad = quad.data();
+            f.sample_mask_in = cover[lane];
+            f.sample_id = 0;
+            f.sample_position = glm::vec2(0.5f, 0.5f);
+        }
+        for (int lane = 0; lane < kQuadLanes; ++lane) {
+            if (!(shaded & lane_bit(lane))) continue;
+            const Fragment<V>& f = quad[lane];
+            glm::vec4 color(0.0f);
+            float frag_depth = fragment_shader_writes_depth<FS>() ? f.frag_coord.z : 0.0f;
+            std::uint32_t sample_mask = ~0u;
+            const FragmentResult verdict = run_fragment_shader(fs, f, color, frag_depth, sample_mask);
+            finish(lane, passed[lane], verdict, color, frag_depth, sample_mask);
+        }
+        return;
+    }
+    // Per sample: one quad invocation per sample that any lane passed, in sample order.
+    const float unit = 1.0f / static_cast<float>(std::int64_t{1} << ms.subpixel_bits);
+    for (int s = 0; s < so.count; ++s) {
+        const std::uint32_t bit = 1u << s;
+        if (!(any_passed & bit)) continue;
+        // The sample's position in the pixel: its snapped offset from the centre plus 1/2.
+        const glm::vec2 pos(0.5f + static_cast<float>(so.dx[s]) * unit, 0.5f + static_cast<float>(so.dy[s]) * unit);
+        for (int lane = 0; lane < kQuadLanes; ++lane) {
+            if (!derivatives && !(passed[lane] & bit)) continue;
+            const int px = x + lane_dx(lane), py = y + lane_dy(lane);
+            Fragment<V>& f = quad[lane];
+            const bool covered = (cover[lane] & bit) != 0;
+            fill_multisample_fragment(t, edge_values_at_sample(t.edges, px, py, so, s), static_cast<float>(px) + pos.x,
+                                      static_cast<float>(py) + pos.y, covered ? z[lane][s] : -1.0f, f);
+            f.helper = !covered;
+            f.lane = lane;
+            f.quad = quad.data();
+            f.sample_mask_in = cover[lane] & bit;
+            f.sample_id = s;
+            f.sample_position = pos;
+        }
+        for (int lane = 0; lane < kQuadLanes; ++lane) {
+            if (!(passed[lane] & bit)) continue;
+            const Fragment<V>& f = quad[lane];
+            glm::vec4 color(0.0f);
+            float frag_depth = fragment_shader_writes_depth<FS>() ? f.frag_coord.z : 0.0f;
+            std::uint32_t sample_mask = ~0u;
+            const FragmentResult verdict = run_fragment_shader(fs, f, color, frag_depth, sample_mask);
+            // Alpha-to-coverage and the written mask: only this sample's bit counts (write = bit).
+            finish(lane, bit, verdict, color, frag_depth, sample_mask);
+        }
     }
 }
 
@@ -376,7 +474,8 @@ template <class V, class FS>
 // bounds widened by a pixel (sample_bounds), each lane's samples tested (sample_coverage).
 template <class V, class FS>
 void rasterize_in_tile_multisample(const SetupTriangle<V>& t, const PixelRect& tile, FragmentOps& ops, const FS& fs,
-                                   std::array<Fragment<V>, kQuadLanes>& quad, const SampleOffsets& so) {
+                                   std::array<Fragment<V>, kQuadLanes>& quad, const MultisampleShading& ms) {
+    const SampleOffsets& so = ms.so;
     const PixelRect r = intersect(sample_bounds(t.edges.bounds), tile);
     if (r.empty()) return;
     for (int y = quad_origin(r.y0); y < r.y1; y += 2) {
@@ -389,7 +488,7 @@ void rasterize_in_tile_multisample(const SetupTriangle<V>& t, const PixelRect& t
                 cover[lane] = sample_coverage(t.edges, px, py, so);
                 any |= cover[lane];
             }
-            if (any != 0) shade_quad_multisample(t, x, y, cover, ops, fs, quad, so);
+            if (any != 0) shade_quad_multisample(t, x, y, cover, ops, fs, quad, ms);
         }
     }
 }
@@ -399,10 +498,15 @@ template <class V, class FS>
 [[gnu::noinline, gnu::cold]] void rasterize_tile_multisample(const PixelRect& tile, int tile_index, std::span<const ChunkScratch> batch,
                                                   Framebuffer& fb, const RenderState& state, const FS& fragment_shader) {
     FragmentOps ops(fb, state, ShaderTestTraits{fragment_shader_writes_depth<FS>(), fragment_shader_early_fragment_tests<FS>()});
-    const SampleOffsets so = sample_offsets(fb.sample_pattern(), state.subpixel_bits);
+    MultisampleShading ms;
+    ms.so = sample_offsets(fb.sample_pattern(), state.subpixel_bits);
+    ms.all = (ms.so.count >= 32 ? 0u : (1u << ms.so.count)) - 1u;
+    ms.per_sample = fragment_shader_per_sample<FS>() || min_sample_shading_per_sample(state.min_sample_shading, ms.so.count);
+    ms.alpha_to_coverage = state.alpha_to_coverage;
+    ms.subpixel_bits = state.subpixel_bits;
     std::array<Fragment<V>, kQuadLanes> quad{};
     for_each_binned_triangle<V>(batch, tile_index, [&](const SetupTriangle<V>& t) {
-        rasterize_in_tile_multisample(t, tile, ops, fragment_shader, quad, so);
+        rasterize_in_tile_multisample(t, tile, ops, fragment_shader, quad, ms);
     });
 }
 
