@@ -40,6 +40,7 @@
 #include "baryviz/pipeline/fixed_point.hpp"
 #include "baryviz/pipeline/fragment_ops.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
+#include "baryviz/pipeline/geometry_output.hpp"
 #include "baryviz/pipeline/interpolation.hpp"
 #include "baryviz/pipeline/primitive.hpp"
 #include "baryviz/pipeline/raster.hpp"
@@ -151,9 +152,10 @@ void run_raster_stage(const TileGrid& grid, std::span<const ChunkScratch> batch,
 // fragment stages into `fb`. A vertex shader that takes VertexBuiltins gets gl_VertexID i for
 // vertices[i] and gl_InstanceID 0 (instanced draws: draw_instanced.hpp). Throws InputError for
 // an index out of range, an index count that is not a multiple of 3, or an invalid state (tile
-// size, sub-pixel bits).
+// size, sub-pixel bits). The geometry stage emits triangle strips (a functor that declares
+// `output = GeometryOutput::points` or `line_strip` is drawn by line_point_draw.hpp's overload).
 template <class VS, class GS, class FS>
-    requires VertexStage<VS> && GeometryStage<GS, typename VS::Output> && FragmentStage<FS, typename GS::Output>
+    requires VertexStage<VS> && TriangleGeometryStage<GS, typename VS::Output> && FragmentStage<FS, typename GS::Output>
 void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, const GS& geometry_shader,
           const FS& fragment_shader, std::span<const typename VS::Input> vertices,
           std::span<const std::uint32_t> indices) {

@@ -37,7 +37,9 @@
 // [first, first + count) range is passed on, and a shader that reads gl_VertexID gets first + i).
 //
 // A geometry stage takes triangles: with points and lines only PassThroughGeometry is accepted
-// (anything else is an InputError). A fragment shader that takes only a PointFragment (reads
+// (anything else is an InputError). On triangle topologies it may output triangle strips, points
+// or line strips (geometry_output.hpp); `raster` then gives the emitted points' size (unless their
+// flat `point_size` says) and lines' width. A fragment shader that takes only a PointFragment (reads
 // gl_PointCoord) draws points; with another topology it is an InputError.
 //
 // Limits: the assembled list holds three 32-bit indices per triangle: at most 3·(n − 2) for a
@@ -168,6 +170,13 @@ inline std::vector<std::uint32_t> assemble_triangle_list(PrimitiveTopology topol
     return assemble_primitive_list(topology, count);
 }
 
+// A geometry stage GS on triangles of In with a fragment stage FS that fits its output: a
+// triangle-strip stage (shader.hpp) and a FragmentStage, or a point or line-strip stage
+// (geometry_output.hpp) and the fragment stage its output takes.
+template <class GS, class FS, class In>
+concept AnyGeometryStage = (TriangleGeometryStage<GS, In> && FragmentStage<FS, typename GS::Output>) ||
+                           (PointOrLineGeometryStage<GS, In> && GeometryOutputFragmentStage<FS, GS>);
+
 namespace detail {
 
 // Draws an assembled list: triangles through draw(), points and lines through draw_points_lines().
@@ -178,8 +187,10 @@ void draw_assembled(Framebuffer& fb, const RenderState& state, const VS& vertex_
     using VOut = typename VS::Output;
     const std::span<const std::uint32_t> elements(list);
     if (is_triangle_topology(topology)) {
-        if constexpr (GeometryStage<GS, VOut> && FragmentStage<FS, typename GS::Output>) {
+        if constexpr (TriangleGeometryStage<GS, VOut> && FragmentStage<FS, typename GS::Output>) {
             draw(fb, state, vertex_shader, geometry_shader, fragment_shader, vertices, elements);
+        } else if constexpr (PointOrLineGeometryStage<GS, VOut> && GeometryOutputFragmentStage<FS, GS>) {
+            draw(fb, state, vertex_shader, geometry_shader, fragment_shader, vertices, elements, raster);
         } else {
             throw InputError("draw: this fragment shader takes PointFragment: it draws points only");
         }
@@ -197,7 +208,7 @@ void draw_assembled(Framebuffer& fb, const RenderState& state, const VS& vertex_
 // glDrawElements(topology, indices) with restart: draw() or draw_points_lines() of the
 // assembled list; `raster` is glPointSize / glLineWidth (points and lines only).
 template <class VS, class GS, class FS, DrawIndex Index>
-    requires VertexStage<VS> && GeometryStage<GS, typename VS::Output> && FragmentStage<FS, typename GS::Output>
+    requires VertexStage<VS> && AnyGeometryStage<GS, FS, typename VS::Output>
 void draw_elements(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, const GS& geometry_shader,
                    const FS& fragment_shader, std::span<const typename VS::Input> vertices, PrimitiveTopology topology,
                    std::span<const Index> indices, PrimitiveRestart restart = {}, PointLineState raster = {}) {
@@ -246,7 +257,7 @@ void draw_array_range(Framebuffer& fb, const RenderState& state, const VS& verte
 
 // glDrawArrays(topology, first, count): vertices [first, first + count) of `vertices`.
 template <class VS, class GS, class FS>
-    requires VertexStage<VS> && GeometryStage<GS, typename VS::Output> && FragmentStage<FS, typename GS::Output>
+    requires VertexStage<VS> && AnyGeometryStage<GS, FS, typename VS::Output>
 void draw_arrays(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, const GS& geometry_shader,
                  const FS& fragment_shader, std::span<const typename VS::Input> vertices, PrimitiveTopology topology,
                  std::size_t first, std::size_t count, PointLineState raster = {}) {

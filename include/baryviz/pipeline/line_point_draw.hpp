@@ -55,8 +55,11 @@
 // lp_setup_line.c (read, not measured) llvmpipe also interpolates along the major axis only
 // (t = (x_f − x_a)/Δx for an x-major line), not by GL's projection.
 //
-// Does NOT: stippled or antialiased points and lines, geometry stages for points and lines (they
-// take triangles), multisampled rasterization of points and lines (a framebuffer of more than
+// Geometry stages that output points or line strips (geometry_output.hpp): the draw() overload at
+// the end of this header runs them on triangles and draws what they emit by these same rules.
+//
+// Does NOT: stippled or antialiased points and lines, geometry stages taking points or lines
+// (they take triangles), multisampled rasterization of points and lines (a framebuffer of more than
 // one sample is an InputError; fragments are at the pixel centre).
 //
 // Cost: a tile receives every primitive whose bounding box meets it; a line walks only its
@@ -68,6 +71,7 @@
 // and a tile walks its primitives in that order: every pixel sees the same fragments in the
 // same order for any thread count or tile size.
 #include "baryviz/pipeline/draw.hpp"
+#include "baryviz/pipeline/geometry_output.hpp"
 #include "baryviz/pipeline/line_raster.hpp"
 #include "baryviz/pipeline/point_raster.hpp"
 #include "baryviz/pipeline/topology.hpp"
@@ -77,6 +81,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -127,6 +132,7 @@ struct SetupLine {
     typename V::Flat flat;
     std::uint32_t primitive_id;
     PixelRect bounds;  // candidate pixels within the scissor rectangle, not empty
+    LineRectangle rectangle{};  // multisampled framebuffers only (GL 4.6 §14.5.4)
 };
 
 inline bool inside_clip_volume(const glm::vec4& p) {
@@ -135,7 +141,7 @@ inline bool inside_clip_volume(const glm::vec4& p) {
 
 template <class V>
 std::optional<SetupPoint<V>> setup_point(const V& v, const ProjectedVertex& p, std::uint32_t id, const RenderState& state,
-                                         const TileGrid& grid, float default_size) {
+                                         const TileGrid& grid, float default_size, bool multisample) {
     if (!inside_clip_volume(v.position) || p.outcode != 0) return std::nullopt;
     const float size = vertex_point_size(v, default_size);
     if (!(std::isfinite(size) && size > 0.0f)) return std::nullopt;
@@ -146,7 +152,7 @@ std::optional<SetupPoint<V>> setup_point(const V& v, const ProjectedVertex& p, s
     s.inv_w = p.inv_w;
     s.vertex = v;
     s.primitive_id = id;
-    s.bounds = intersect(point_pixels(s.square), grid.scissor);
+    s.bounds = intersect(multisample ? point_sample_pixels(s.square) : point_pixels(s.square), grid.scissor);
     if (s.bounds.empty()) return std::nullopt;
     return s;
 }
@@ -154,7 +160,7 @@ std::optional<SetupPoint<V>> setup_point(const V& v, const ProjectedVertex& p, s
 template <class V>
 std::optional<SetupLine<V>> setup_line(const V& va, const V& vb, const ProjectedVertex& pa, const ProjectedVertex& pb,
                                        std::uint32_t id, const RenderState& state, const ClipPlanes& planes,
-                                       const TileGrid& grid, int width) {
+                                       const TileGrid& grid, int width, float multisample_width) {
     constexpr std::size_t N = attribute_count_v<V>;
     if ((pa.outcode | pb.outcode) & kUnprojectable) return std::nullopt;
     if (pa.outcode & pb.outcode & kAllClipPlanes) return std::nullopt;
@@ -188,7 +194,12 @@ std::optional<SetupLine<V>> setup_line(const V& va, const V& vb, const Projected
     s.inv_wb = b.inv_w;
     s.flat = vb.flat;  // the provoking vertex: the segment's last, also when clipping moved it
     s.primitive_id = id;
-    s.bounds = intersect(line_candidate_bounds(s.ends), grid.scissor);
+    if (multisample_width > 0.0f) {
+        s.rectangle = line_rectangle(s.ends, multisample_width);
+        s.bounds = intersect(line_rectangle_pixels(s.rectangle), grid.scissor);
+    } else {
+        s.bounds = intersect(line_candidate_bounds(s.ends), grid.scissor);
+    }
     if (s.bounds.empty()) return std::nullopt;
     return s;
 }
@@ -311,6 +322,27 @@ void rasterize_line_in_tile(const SetupLine<V>& l, const PixelRect& tile, Fragme
     }
 }
 
+// The fragment inputs of pixel (x, y) of a point (z its clamped depth), and the quad's links.
+template <class V>
+void fill_point_fragment(const SetupPoint<V>& p, float z, int px, int py, PointFragment<V>& f) {
+    f.smooth = p.vertex.smooth;
+    f.noperspective = p.vertex.noperspective;
+    f.flat = p.vertex.flat;
+    f.barycentric = glm::vec3(1.0f, 0.0f, 0.0f);
+    f.barycentric_noperspective = glm::vec3(1.0f, 0.0f, 0.0f);
+    f.frag_coord = glm::vec4(static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f, z, p.inv_w);
+    f.primitive_id = p.primitive_id;
+    f.point_coord = point_coord(p.square, p.size, px, py);
+}
+template <class V>
+void link_point_quad(std::array<PointFragment<V>, kQuadLanes>& quad, std::array<Fragment<V>, kQuadLanes>& base) {
+    for (int lane = 0; lane < kQuadLanes; ++lane) {
+        quad[lane].quad = base.data();
+        quad[lane].point_quad = quad.data();
+        base[lane] = static_cast<const Fragment<V>&>(quad[lane]);
+    }
+}
+
 template <class V, class FS>
 void rasterize_point_in_tile(const SetupPoint<V>& p, const PixelRect& tile, FragmentOps& ops, const FS& fs,
                              std::array<PointFragment<V>, kQuadLanes>& quad, std::array<Fragment<V>, kQuadLanes>& base) {
@@ -325,24 +357,120 @@ void rasterize_point_in_tile(const SetupPoint<V>& p, const PixelRect& tile, Frag
             if (y < r.y0) mask &= ~kBottomRowLanes;
             if (y + 1 >= r.y1) mask &= ~kTopRowLanes;
             shade_point_line_quad(
-                x, y, mask, ops, fs, quad,
-                [&](int, int px, int py, PointFragment<V>& f) {
-                    f.smooth = p.vertex.smooth;
-                    f.noperspective = p.vertex.noperspective;
-                    f.flat = p.vertex.flat;
-                    f.barycentric = glm::vec3(1.0f, 0.0f, 0.0f);
-                    f.barycentric_noperspective = glm::vec3(1.0f, 0.0f, 0.0f);
-                    f.frag_coord = glm::vec4(static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f, z, p.inv_w);
-                    f.primitive_id = p.primitive_id;
-                    f.point_coord = point_coord(p.square, p.size, px, py);
-                },
+                x, y, mask, ops, fs, quad, [&](int, int px, int py, PointFragment<V>& f) { fill_point_fragment(p, z, px, py, f); },
+                [&] { link_point_quad(quad, base); });
+        }
+    }
+}
+
+// --- Multisampled framebuffers (GL 4.6 §14.4.3, §14.5.4) ------------------------------------
+// One quad of a point or a line on a multisampled framebuffer: cover[lane] holds the lane's
+// covered samples (bit s: sample s), sample_z(lane, x, y, s) each covered sample's depth. The
+// steps are shade_point_line_quad's, per sample, as tile_raster.hpp's multisample path runs them
+// for triangles shaded per pixel: early tests on each covered sample; the shader once per lane
+// with a sample that passed (late tests: with any covered sample), at the pixel centre; its colour
+// to each such sample, tested (late) and written per sample through FragmentOps' sample members.
+template <class FragT, class FS, class Fill, class Link, class SampleZ>
+void shade_point_line_quad_multisample(int x, int y, const std::array<std::uint32_t, kQuadLanes>& cover, FragmentOps& ops,
+                                       const FS& fs, std::array<FragT, kQuadLanes>& quad, Fill&& fill, Link&& link,
+                                       SampleZ&& sample_z) {
+    constexpr bool derivatives = fragment_shader_uses_derivatives<FS>();
+    for (int lane = 0; lane < kQuadLanes; ++lane) {
+        const bool covered = cover[lane] != 0;
+        if (!derivatives && !covered) continue;
+        FragT& f = quad[lane];
+        fill(lane, x + lane_dx(lane), y + lane_dy(lane), f);
+        f.front_facing = true;
+        f.helper = !covered;
+        f.lane = lane;
+    }
+    link();
+    const bool early = ops.timing() == TestTiming::early, late = ops.timing() == TestTiming::late;
+    std::array<std::array<float, kMaxSamples>, kQuadLanes> z;
+    std::array<std::uint32_t, kQuadLanes> passed = cover;
+    for (int lane = 0; lane < kQuadLanes; ++lane) {
+        const int px = x + lane_dx(lane), py = y + lane_dy(lane);
+        for (std::uint32_t m = cover[lane]; m != 0; m &= m - 1) {
+            const int s = __builtin_ctz(m);
+            z[lane][s] = sample_z(lane, px, py, s);
+            if (early && !ops.sample_tests({px, py, s, z[lane][s], true})) passed[lane] &= ~(1u << s);
+        }
+    }
+    for (int lane = 0; lane < kQuadLanes; ++lane) {
+        if (passed[lane] == 0) continue;
+        const FragT& f = quad[lane];
+        glm::vec4 color(0.0f);
+        float frag_depth = f.frag_coord.z;
+        const FragmentResult verdict = call_point_line_shader(fs, f, color, frag_depth);
+        const int px = x + lane_dx(lane), py = y + lane_dy(lane);
+        for (std::uint32_t m = passed[lane]; m != 0; m &= m - 1) {
+            const int s = __builtin_ctz(m);
+            SampleSite site{px, py, s, z[lane][s], true};
+            if (verdict == FragmentResult::discard) {
+                if (fragment_shader_early_fragment_tests<FS>() && early) ops.sample_write_depth_stencil(site);
+                continue;
+            }
+            if (late) {
+                if (fragment_shader_writes_depth<FS>()) site.z = clamp_frag_depth(frag_depth);
+                if (!ops.sample_tests(site)) continue;
+            }
+            ops.sample_write(site, color);
+            ops.sample_stencil_pass_update(site);
+        }
+    }
+}
+
+template <class V, class FS>
+void rasterize_line_in_tile_multisample(const SetupLine<V>& l, const PixelRect& tile, const SampleOffsets& so, FragmentOps& ops,
+                                        const FS& fs, std::array<Fragment<V>, kQuadLanes>& quad) {
+    const PixelRect r = intersect(l.bounds, tile);
+    if (r.empty()) return;
+    for (int y = quad_origin(r.y0); y < r.y1; y += 2) {
+        for (int x = quad_origin(r.x0); x < r.x1; x += 2) {
+            std::array<std::uint32_t, kQuadLanes> cover{};
+            std::uint32_t any = 0;
+            for (int lane = 0; lane < kQuadLanes; ++lane) {
+                const int px = x + lane_dx(lane), py = y + lane_dy(lane);
+                if (px < r.x0 || px >= r.x1 || py < r.y0 || py >= r.y1) continue;
+                cover[lane] = line_sample_coverage(l.rectangle, px, py, so);
+                any |= cover[lane];
+            }
+            if (any == 0) continue;
+            shade_point_line_quad_multisample(
+                x, y, cover, ops, fs, quad, [&](int, int px, int py, Fragment<V>& f) { fill_line_fragment(l, px, py, f); },
                 [&] {
-                    for (int lane = 0; lane < kQuadLanes; ++lane) {
-                        quad[lane].quad = base.data();
-                        quad[lane].point_quad = quad.data();
-                        base[lane] = static_cast<const Fragment<V>&>(quad[lane]);
-                    }
+                    for (auto& f : quad) f.quad = quad.data();
+                },
+                [&](int, int px, int py, int s) {
+                    const double t = line_sample_parameter(l.rectangle, px, py, so, s);
+                    return std::clamp(static_cast<float>((1.0 - t) * static_cast<double>(l.za) + t * static_cast<double>(l.zb)), 0.0f, 1.0f);
                 });
+        }
+    }
+}
+
+template <class V, class FS>
+void rasterize_point_in_tile_multisample(const SetupPoint<V>& p, const PixelRect& tile, const SampleOffsets& so, FragmentOps& ops,
+                                         const FS& fs, std::array<PointFragment<V>, kQuadLanes>& quad,
+                                         std::array<Fragment<V>, kQuadLanes>& base) {
+    const PixelRect r = intersect(p.bounds, tile);
+    if (r.empty()) return;
+    const float z = std::clamp(p.z, 0.0f, 1.0f);
+    for (int y = quad_origin(r.y0); y < r.y1; y += 2) {
+        for (int x = quad_origin(r.x0); x < r.x1; x += 2) {
+            std::array<std::uint32_t, kQuadLanes> cover{};
+            std::uint32_t any = 0;
+            for (int lane = 0; lane < kQuadLanes; ++lane) {
+                const int px = x + lane_dx(lane), py = y + lane_dy(lane);
+                if (px < r.x0 || px >= r.x1 || py < r.y0 || py >= r.y1) continue;
+                cover[lane] = point_sample_coverage(p.square, px, py, so);
+                any |= cover[lane];
+            }
+            if (any == 0) continue;
+            shade_point_line_quad_multisample(
+                x, y, cover, ops, fs, quad,
+                [&](int, int px, int py, PointFragment<V>& f) { fill_point_fragment(p, z, px, py, f); },
+                [&] { link_point_quad(quad, base); }, [&](int, int, int, int) { return z; });
         }
     }
 }
@@ -353,6 +481,100 @@ inline void bin_bounds(const TileGrid& grid, const PixelRect& b, std::uint32_t i
     const int tx0 = b.x0 / ts, tx1 = (b.x1 - 1) / ts, ty0 = b.y0 / ts, ty1 = (b.y1 - 1) / ts;
     for (int ty = ty0; ty <= ty1 && ty < grid.rows; ++ty) {
         for (int tx = tx0; tx <= tx1 && tx < grid.columns; ++tx) bins[static_cast<std::size_t>(ty * grid.columns + tx)].push_back(i);
+    }
+}
+
+// Stages 2 and 3 of a point or line list whose vertices are shaded and classified: each
+// primitive set up alone (in parallel), binned in submission order, rasterized tile by tile.
+// Primitive i's gl_PrimitiveID is primitive_ids[i], or i when primitive_ids is empty.
+template <class V, class FS>
+void draw_shaded_points_lines(Framebuffer& fb, const RenderState& state, const FS& fragment_shader, const V* shaded,
+                              const ProjectedVertex* projected, bool points, std::span<const std::uint32_t> elements,
+                              std::span<const std::uint32_t> primitive_ids, float point_size, float line_width, int threads,
+                              const TileGrid& grid, const ClipPlanes& planes) {
+    const bool multisample = fb.multisampled();
+    const SampleOffsets so = sample_offsets(fb.sample_pattern(), state.subpixel_bits);
+    // Single-sample lines: the width rounded to an integer in [1, 255] (GL 4.6 §14.5.2.1);
+    // multisampled: the rectangle's width as given (§14.5.4).
+    const int rounded_width = static_cast<int>(std::clamp(std::floor(line_width + 0.5f), 1.0f, 255.0f));
+    const float multisample_width = multisample ? line_width : 0.0f;
+    const long long count = static_cast<long long>(points ? elements.size() : elements.size() / 2);
+    const auto id_of = [&](long long i) {
+        return primitive_ids.empty() ? static_cast<std::uint32_t>(i) : primitive_ids[static_cast<std::size_t>(i)];
+    };
+    std::vector<std::vector<std::uint32_t>> bins(static_cast<std::size_t>(grid.count()));
+    if (points) {
+        std::vector<std::optional<SetupPoint<V>>> setups(static_cast<std::size_t>(count));
+#pragma omp parallel for schedule(static) num_threads(threads)
+        for (long long i = 0; i < count; ++i) {
+            const std::uint32_t v = elements[i];
+            setups[i] = setup_point(shaded[v], projected[v], id_of(i), state, grid, point_size, multisample);
+        }
+        for (long long i = 0; i < count; ++i) {
+            if (setups[i]) bin_bounds(grid, setups[i]->bounds, static_cast<std::uint32_t>(i), bins);
+        }
+        // 3. Raster stage.
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+        for (int tile_index = 0; tile_index < grid.count(); ++tile_index) {
+            const PixelRect tile = intersect(grid.tile(tile_index), grid.scissor);
+            if (tile.empty() || bins[tile_index].empty()) continue;
+            FragmentOps ops(fb, state, ShaderTestTraits{fragment_shader_writes_depth<FS>(), fragment_shader_early_fragment_tests<FS>()});
+            std::array<PointFragment<V>, kQuadLanes> quad{};
+            std::array<Fragment<V>, kQuadLanes> base{};
+            for (const std::uint32_t i : bins[tile_index]) {
+                if (multisample) {
+                    rasterize_point_in_tile_multisample(*setups[i], tile, so, ops, fragment_shader, quad, base);
+                } else {
+                    rasterize_point_in_tile(*setups[i], tile, ops, fragment_shader, quad, base);
+                }
+            }
+        }
+    } else {
+        if constexpr (FragmentStage<FS, V>) {
+            std::vector<std::optional<SetupLine<V>>> setups(static_cast<std::size_t>(count));
+#pragma omp parallel for schedule(static) num_threads(threads)
+            for (long long i = 0; i < count; ++i) {
+                const std::uint32_t a = elements[2 * i], b = elements[2 * i + 1];
+                setups[i] = setup_line(shaded[a], shaded[b], projected[a], projected[b], id_of(i), state, planes, grid,
+                                       rounded_width, multisample_width);
+            }
+            for (long long i = 0; i < count; ++i) {
+                if (setups[i]) bin_bounds(grid, setups[i]->bounds, static_cast<std::uint32_t>(i), bins);
+            }
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+            for (int tile_index = 0; tile_index < grid.count(); ++tile_index) {
+                const PixelRect tile = intersect(grid.tile(tile_index), grid.scissor);
+                if (tile.empty() || bins[tile_index].empty()) continue;
+                FragmentOps ops(fb, state,
+                                ShaderTestTraits{fragment_shader_writes_depth<FS>(), fragment_shader_early_fragment_tests<FS>()});
+                std::array<Fragment<V>, kQuadLanes> quad{};
+                std::vector<std::uint64_t> keys;
+                for (const std::uint32_t i : bins[tile_index]) {
+                    if (multisample) {
+                        rasterize_line_in_tile_multisample(*setups[i], tile, so, ops, fragment_shader, quad);
+                    } else {
+                        rasterize_line_in_tile(*setups[i], tile, ops, fragment_shader, quad, keys);
+                    }
+                }
+            }
+        }
+    }
+}
+
+// The checks draw_points_lines and the point / line geometry stages share: InputError for a
+// size or width that is not finite and > 0, an invalid state or a multisampled framebuffer.
+inline void check_point_line_draw(const char* who, Framebuffer& fb, const RenderState& state, bool points,
+                                 const PointLineState& raster) {
+    if (!points && !(std::isfinite(raster.line_width) && raster.line_width > 0.0f)) {
+        throw InputError(std::string(who) + ": line width " + std::to_string(raster.line_width) + " is not finite and > 0");
+    }
+    if (points && !(std::isfinite(raster.point_size) && raster.point_size > 0.0f)) {
+        throw InputError(std::string(who) + ": point size " + std::to_string(raster.point_size) + " is not finite and > 0");
+    }
+    validate_render_state(state, fb);
+    if (fb.samples() != 1) {
+        throw InputError(std::string(who) + ": a framebuffer of " + std::to_string(fb.samples()) +
+                         " samples (points and lines are rasterized single-sample only)");
     }
 }
 
@@ -379,20 +601,9 @@ void draw_points_lines(Framebuffer& fb, const RenderState& state, const VS& vert
     if constexpr (!FragmentStage<FS, V>) {
         if (!points) throw InputError("draw_points_lines: this fragment shader takes PointFragment: it draws points only");
     }
-    if (!points && !(std::isfinite(raster.line_width) && raster.line_width > 0.0f)) {
-        throw InputError("draw_points_lines: line width " + std::to_string(raster.line_width) + " is not finite and > 0");
-    }
-    const int line_width = static_cast<int>(std::clamp(std::floor(raster.line_width + 0.5f), 1.0f, 255.0f));
-    if (points && !(std::isfinite(raster.point_size) && raster.point_size > 0.0f)) {
-        throw InputError("draw_points_lines: point size " + std::to_string(raster.point_size) + " is not finite and > 0");
-    }
+    detail::check_point_line_draw("draw_points_lines", fb, state, points, raster);
     if (!points && elements.size() % 2 != 0) {
         throw InputError("draw_points_lines: " + std::to_string(elements.size()) + " vertex numbers for lines (not even)");
-    }
-    detail::validate_render_state(state, fb);
-    if (fb.samples() != 1) {
-        throw InputError("draw_points_lines: a framebuffer of " + std::to_string(fb.samples()) +
-                         " samples (points and lines are rasterized single-sample only)");
     }
     for (std::size_t i = 0; i < elements.size(); ++i) {
         if (elements[i] >= vertices.size()) {
@@ -402,7 +613,7 @@ void draw_points_lines(Framebuffer& fb, const RenderState& state, const VS& vert
     }
     const int threads = resolve_thread_count(state.threads);
     if (state.stencil.enabled) fb.ensure_stencil(threads);
-    const detail::TileGrid grid = detail::make_tile_grid(fb.width(), fb.height(), state);
+    const detail::TileGrid grid = detail::make_tile_grid(fb.width(), fb.height(), state, fb.multisampled());
     const ClipPlanes planes = make_clip_planes(state.viewport, state.subpixel_bits);
 
     // 1. Vertex stage.
@@ -410,54 +621,104 @@ void draw_points_lines(Framebuffer& fb, const RenderState& state, const VS& vert
     std::vector<detail::ProjectedVertex> projected(vertices.size());
     detail::run_vertex_stage(vertex_shader, vertices, planes, state, threads, shaded.data(), projected.data());
 
-    // 2. Setup, each primitive alone (in parallel), then binning in submission order.
-    const long long count = static_cast<long long>(points ? elements.size() : elements.size() / 2);
-    std::vector<std::vector<std::uint32_t>> bins(static_cast<std::size_t>(grid.count()));
-    if (points) {
-        std::vector<std::optional<detail::SetupPoint<V>>> setups(static_cast<std::size_t>(count));
-#pragma omp parallel for schedule(static) num_threads(threads)
-        for (long long i = 0; i < count; ++i) {
-            const std::uint32_t v = elements[i];
-            setups[i] = detail::setup_point(shaded[v], projected[v], static_cast<std::uint32_t>(i), state, grid, raster.point_size);
-        }
-        for (long long i = 0; i < count; ++i) {
-            if (setups[i]) detail::bin_bounds(grid, setups[i]->bounds, static_cast<std::uint32_t>(i), bins);
-        }
-        // 3. Raster stage.
+    // 2.-3. Setup, binning and raster stage.
+    detail::draw_shaded_points_lines(fb, state, fragment_shader, shaded.data(), projected.data(), points, elements, {},
+                                     raster.point_size, raster.line_width, threads, grid, planes);
+}
+
+// What a fragment shader must take after a point or line-strip geometry stage GS: a
+// PointFragmentStage for points, a FragmentStage for line strips.
+template <class FS, class GS>
+concept GeometryOutputFragmentStage =
+    (geometry_output_v<GS> == GeometryOutput::points && PointFragmentStage<FS, typename GS::Output>) ||
+    (geometry_output_v<GS> == GeometryOutput::line_strip && FragmentStage<FS, typename GS::Output>);
+
+// draw() with a geometry stage that outputs points or line strips (geometry_output.hpp): indexed
+// triangles (three indices a triangle) through the vertex stage, then the geometry stage once per
+// triangle, in parallel, each invocation into its own emitter; its points or segments are then
+// gathered in submission order (triangle k's before triangle k + 1's, each triangle's in emit
+// order) and drawn as draw_points_lines draws a point or line list: clipped, rasterized by GL's
+// rules (line_raster.hpp, point_raster.hpp), gl_PointSize from the output's flat `point_size`
+// member or raster.point_size, the line width raster.line_width. gl_PrimitiveID is the input
+// triangle's number k (geometry_output.hpp says why). Throws InputError as draw() does, and for a
+// multisampled framebuffer or a size or width draw_points_lines refuses.
+// Memory: every emitted vertex of the draw at once (no batching), plus its classification.
+template <class VS, class GS, class FS>
+    requires VertexStage<VS> && PointOrLineGeometryStage<GS, typename VS::Output> && GeometryOutputFragmentStage<FS, GS>
+void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, const GS& geometry_shader,
+          const FS& fragment_shader, std::span<const typename VS::Input> vertices, std::span<const std::uint32_t> indices,
+          PointLineState raster = {}) {
+    using VOut = typename VS::Output;
+    using GOut = typename GS::Output;
+    constexpr bool points = geometry_output_v<GS> == GeometryOutput::points;
+    check_fp_contraction();
+    detail::check_point_line_draw("draw", fb, state, points, raster);
+    const int threads = resolve_thread_count(state.threads);
+    detail::check_indices(indices, vertices.size(), threads);
+    if (state.stencil.enabled) fb.ensure_stencil(threads);
+    const detail::TileGrid grid = detail::make_tile_grid(fb.width(), fb.height(), state, fb.multisampled());
+    const ClipPlanes planes = make_clip_planes(state.viewport, state.subpixel_bits);
+
+    // 1. Vertex stage.
+    std::vector<VOut> shaded(vertices.size());
+    std::vector<detail::ProjectedVertex> projected(vertices.size());
+    detail::run_vertex_stage(vertex_shader, vertices, planes, state, threads, shaded.data(), projected.data());
+
+    // 2a. Geometry stage: chunks of triangles in parallel, each chunk's outputs in its own list.
+    const long long triangle_count = static_cast<long long>(indices.size() / 3);
+    const long long chunk_count = (triangle_count + detail::kChunkTriangles - 1) / detail::kChunkTriangles;
+    struct ChunkOut {
+        std::vector<GOut> vertices;          // points: one a point; lines: two a segment
+        std::vector<std::uint32_t> ids;      // the input triangle of each point or segment
+    };
+    std::vector<ChunkOut> chunks(static_cast<std::size_t>(chunk_count));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-        for (int tile_index = 0; tile_index < grid.count(); ++tile_index) {
-            const PixelRect tile = detail::intersect(grid.tile(tile_index), grid.scissor);
-            if (tile.empty() || bins[tile_index].empty()) continue;
-            detail::FragmentOps ops(fb, state, detail::ShaderTestTraits{fragment_shader_writes_depth<FS>(),
-                                                                        fragment_shader_early_fragment_tests<FS>()});
-            std::array<PointFragment<V>, detail::kQuadLanes> quad{};
-            std::array<Fragment<V>, detail::kQuadLanes> base{};
-            for (const std::uint32_t i : bins[tile_index]) detail::rasterize_point_in_tile(*setups[i], tile, ops, fragment_shader, quad, base);
-        }
-    } else {
-        if constexpr (FragmentStage<FS, V>) {
-            std::vector<std::optional<detail::SetupLine<V>>> setups(static_cast<std::size_t>(count));
-#pragma omp parallel for schedule(static) num_threads(threads)
-            for (long long i = 0; i < count; ++i) {
-                const std::uint32_t a = elements[2 * i], b = elements[2 * i + 1];
-                setups[i] = detail::setup_line(shaded[a], shaded[b], projected[a], projected[b], static_cast<std::uint32_t>(i),
-                                               state, planes, grid, line_width);
-            }
-            for (long long i = 0; i < count; ++i) {
-                if (setups[i]) detail::bin_bounds(grid, setups[i]->bounds, static_cast<std::uint32_t>(i), bins);
-            }
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-            for (int tile_index = 0; tile_index < grid.count(); ++tile_index) {
-                const PixelRect tile = detail::intersect(grid.tile(tile_index), grid.scissor);
-                if (tile.empty() || bins[tile_index].empty()) continue;
-                detail::FragmentOps ops(fb, state, detail::ShaderTestTraits{fragment_shader_writes_depth<FS>(),
-                                                                            fragment_shader_early_fragment_tests<FS>()});
-                std::array<Fragment<V>, detail::kQuadLanes> quad{};
-                std::vector<std::uint64_t> keys;
-                for (const std::uint32_t i : bins[tile_index]) detail::rasterize_line_in_tile(*setups[i], tile, ops, fragment_shader, quad, keys);
+    for (long long c = 0; c < chunk_count; ++c) {
+        ChunkOut& out = chunks[static_cast<std::size_t>(c)];
+        std::conditional_t<points, PointEmitter<GOut>, LineStripEmitter<GOut>> emitter;
+        const long long end = std::min(triangle_count, (c + 1) * detail::kChunkTriangles);
+        for (long long p = c * detail::kChunkTriangles; p < end; ++p) {
+            const std::uint32_t* const t = &indices[static_cast<std::size_t>(3 * p)];
+            const std::array<VOut, 3> tri = {shaded[t[0]], shaded[t[1]], shaded[t[2]]};
+            emitter.reset();
+            geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
+            if constexpr (points) {
+                for (const GOut& v : emitter.points()) {
+                    out.vertices.push_back(v);
+                    out.ids.push_back(static_cast<std::uint32_t>(p));
+                }
+            } else {
+                for (const auto& segment : emitter.segments()) {
+                    out.vertices.push_back(segment[0]);
+                    out.vertices.push_back(segment[1]);
+                    out.ids.push_back(static_cast<std::uint32_t>(p));
+                }
             }
         }
     }
+    // 2b. Gathered in submission order, classified and snapped (in parallel, each alone).
+    std::vector<GOut> emitted;
+    std::vector<std::uint32_t> ids;
+    for (const ChunkOut& c : chunks) {
+        emitted.insert(emitted.end(), c.vertices.begin(), c.vertices.end());
+        ids.insert(ids.end(), c.ids.begin(), c.ids.end());
+    }
+    chunks.clear();
+    const long long emitted_count = static_cast<long long>(emitted.size());
+    if (emitted_count > static_cast<long long>(std::numeric_limits<std::uint32_t>::max())) {
+        throw InputError("draw: the geometry stage emitted more than 2^32 - 1 vertices");
+    }
+    std::vector<detail::ProjectedVertex> emitted_projected(emitted.size());
+    std::vector<std::uint32_t> elements(emitted.size());
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long long i = 0; i < emitted_count; ++i) {
+        emitted_projected[i] = detail::project_vertex(emitted[i].position, planes, state);
+        elements[i] = static_cast<std::uint32_t>(i);
+    }
+
+    // 2c.-3. Setup, binning and raster stage, as for a point or line list.
+    detail::draw_shaded_points_lines(fb, state, fragment_shader, emitted.data(), emitted_projected.data(), points, elements, ids,
+                                     raster.point_size, raster.line_width, threads, grid, planes);
 }
 
 }  // namespace baryviz

@@ -29,7 +29,18 @@
 // by −(w − 1)/2 in the minor direction is rasterized at width 1, and each of its fragments
 // becomes a column (x-major) or row (y-major) of w fragments, itself the lowest (leftmost).
 //
-// Does NOT: antialiased or stippled lines, polygon-mode lines.
+// Multisampled framebuffers (GL 4.6 §14.5.4, "Line Multisample Rasterization"): the line is the
+// rectangle of the antialiasing rule (§14.5.2.2) -- two sides parallel to the segment at half the
+// line width from it, two ends through the end points perpendicular to it, no extension past
+// them -- and a sample is covered when it lies inside (line_sample_coverage). The width is the
+// draw's, not rounded (the rectangle rule has no rounding); its half is snapped like a coordinate.
+// Exact: the sample's projection u = (p − a)·d and cross product c = d × (p − a) are integers
+// (128-bit), |c| <= (w/2)·|d| is compared as c² <= (w/2)²·|d|². Ties (a sample exactly on a side
+// or an end) follow the triangles' fill rule (setup.hpp): an edge whose inward normal (n_x, n_y)
+// has n_x > 0, or n_x = 0 and n_y > 0, is inclusive, the others exclusive -- so two segments
+// meeting end to end (a strip) cover a sample on their shared end once.
+//
+// Does NOT: antialiased (coverage-weighted) or stippled lines, polygon-mode lines.
 //
 // Limits: the parameter t of a fragment along the segment (GL 4.6 eq. 14.5, from the
 // projection of the fragment's centre) is the exact integer quotient rounded once to double;
@@ -37,6 +48,8 @@
 // slightly negative t, as a plane equation would give it.
 #include "baryviz/pipeline/clipping.hpp"
 #include "baryviz/pipeline/bin.hpp"
+#include "baryviz/pipeline/fixed_point.hpp"
+#include "baryviz/pipeline/multisample.hpp"
 
 #include <algorithm>
 #include <array>
@@ -232,6 +245,66 @@ inline bool clip_segment(const glm::dvec4& a, const glm::dvec4& b, const ClipPla
         }
     }
     return t0 <= t1;
+}
+
+// --- Multisample rasterization (GL 4.6 §14.5.4; the rule above) ------------------------------
+
+// A segment's rectangle: its snapped end points and snapped half-width, sub-pixel units (the
+// end points' grid, pixel X's centre at X·2^bits + 2^(bits−1)).
+struct LineRectangle {
+    std::int64_t xa, ya, xb, yb, half_width;
+    int subpixel_bits;
+};
+
+inline LineRectangle line_rectangle(const LineEndpoints& l, float width) {
+    return {l.xa, l.ya, l.xb, l.yb, snap_to_subpixel(0.5f * width, l.subpixel_bits), l.subpixel_bits};
+}
+
+// The pixels (half-open) whose samples the rectangle may cover: those whose square meets its
+// bounding box, the end points' box widened by the half-width.
+inline PixelRect line_rectangle_pixels(const LineRectangle& r) {
+    const std::int64_t S = std::int64_t{1} << r.subpixel_bits;
+    const auto clamp_int = [](std::int64_t v) { return static_cast<int>(std::clamp<std::int64_t>(v, -(1LL << 30), 1LL << 30)); };
+    return {clamp_int(floor_div(std::min(r.xa, r.xb) - r.half_width, S)), clamp_int(floor_div(std::min(r.ya, r.yb) - r.half_width, S)),
+            clamp_int(floor_div(std::max(r.xa, r.xb) + r.half_width, S) + 1),
+            clamp_int(floor_div(std::max(r.ya, r.yb) + r.half_width, S) + 1)};
+}
+
+// The samples of pixel (x, y) inside the rectangle: bit s for sample s (`o` from multisample.hpp).
+inline std::uint32_t line_sample_coverage(const LineRectangle& r, int x, int y, const SampleOffsets& o) {
+    using Wide = __int128;
+    const std::int64_t S = std::int64_t{1} << r.subpixel_bits, h = S / 2;
+    const std::int64_t dx = r.xb - r.xa, dy = r.yb - r.ya;
+    if ((dx == 0 && dy == 0) || r.half_width <= 0) return 0;
+    const Wide length2 = Wide{dx} * dx + Wide{dy} * dy;
+    const Wide limit = Wide{r.half_width} * r.half_width * length2;  // (w/2)² |d|²
+    // Inclusive edges (inward normals): start d, end −d, left side (dy, −dx), right side (−dy, dx).
+    const bool start_inclusive = dx > 0 || (dx == 0 && dy > 0);
+    const bool left_inclusive = dy > 0 || (dy == 0 && dx < 0);
+    std::uint32_t mask = 0;
+    for (int s = 0; s < o.count; ++s) {
+        const std::int64_t px = std::int64_t{x} * S + h + o.dx[s] - r.xa, py = std::int64_t{y} * S + h + o.dy[s] - r.ya;
+        const Wide u = Wide{px} * dx + Wide{py} * dy;
+        if (u < 0 || (u == 0 && !start_inclusive)) continue;
+        if (u > length2 || (u == length2 && start_inclusive)) continue;  // the end's inclusion is the start's opposite
+        const Wide c = Wide{dx} * py - Wide{dy} * px;  // > 0 to the left of a -> b
+        const Wide c2 = c * c;
+        if (c > 0 && (c2 > limit || (c2 == limit && !left_inclusive))) continue;
+        if (c < 0 && (c2 > limit || (c2 == limit && left_inclusive))) continue;  // right side: the left's opposite
+        mask |= 1u << s;
+    }
+    return mask;
+}
+
+// The parameter t of a sample (x, y, s) along the segment: its projection, in [0, 1] for a
+// covered sample (depth per sample: window depth is linear in t).
+inline double line_sample_parameter(const LineRectangle& r, int x, int y, const SampleOffsets& o, int s) {
+    const std::int64_t S = std::int64_t{1} << r.subpixel_bits, h = S / 2;
+    const std::int64_t dx = r.xb - r.xa, dy = r.yb - r.ya;
+    const std::int64_t px = std::int64_t{x} * S + h + o.dx[s] - r.xa, py = std::int64_t{y} * S + h + o.dy[s] - r.ya;
+    const __int128 u = static_cast<__int128>(px) * dx + static_cast<__int128>(py) * dy;
+    const __int128 length2 = static_cast<__int128>(dx) * dx + static_cast<__int128>(dy) * dy;
+    return static_cast<double>(u) / static_cast<double>(length2);
 }
 
 }  // namespace baryviz::detail

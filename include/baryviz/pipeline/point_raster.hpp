@@ -16,6 +16,11 @@
 // default): s = 1/2 + (x_f + 1/2 − x_w) / size, t = 1/2 − (y_f + 1/2 − y_w) / size, computed in
 // double from the snapped position and rounded once to float.
 //
+// Multisampled framebuffers (GL 4.6 §14.4.3, "Point Multisample Rasterization"): the same square
+// of side gl_PointSize centred on the point; a SAMPLE is covered when it lies in it, by the same
+// half-open rule (left and bottom sides inclusive), each sample at its snapped position
+// (multisample.hpp) -- so a pixel may be partly covered (point_sample_coverage).
+//
 // Does NOT: antialiased points, GL_LOWER_LEFT sprite origin, point size attenuation
 // (compatibility profile).
 //
@@ -69,6 +74,26 @@ inline glm::vec2 point_coord(const PointSquare& p, float size, int x, int y) {
     const double s = 0.5 + ((static_cast<double>(x) + 0.5) - xw) / static_cast<double>(size);
     const double t = 0.5 - ((static_cast<double>(y) + 0.5) - yw) / static_cast<double>(size);
     return {static_cast<float>(s), static_cast<float>(t)};
+}
+
+// The pixels (half-open) whose samples the square may cover: those whose square meets it.
+inline PixelRect point_sample_pixels(const PointSquare& p) {
+    const std::int64_t S = std::int64_t{1} << p.subpixel_bits;
+    const auto clamp_int = [](std::int64_t v) { return static_cast<int>(std::clamp<std::int64_t>(v, -(1LL << 30), 1LL << 30)); };
+    return {clamp_int(floor_div(p.x - p.half, S)), clamp_int(floor_div(p.y - p.half, S)), clamp_int(floor_div(p.x + p.half, S) + 1),
+            clamp_int(floor_div(p.y + p.half, S) + 1)};
+}
+
+// The samples of pixel (x, y) in the square: bit s for sample s.
+inline std::uint32_t point_sample_coverage(const PointSquare& p, int x, int y, const SampleOffsets& o) {
+    const std::int64_t S = std::int64_t{1} << p.subpixel_bits, h = S / 2;
+    const std::int64_t cx = std::int64_t{x} * S + h, cy = std::int64_t{y} * S + h;
+    std::uint32_t mask = 0;
+    for (int s = 0; s < o.count; ++s) {
+        const std::int64_t sx = cx + o.dx[s], sy = cy + o.dy[s];
+        if (p.x - p.half <= sx && sx < p.x + p.half && p.y - p.half <= sy && sy < p.y + p.half) mask |= 1u << s;
+    }
+    return mask;
 }
 
 }  // namespace detail
