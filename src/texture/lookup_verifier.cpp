@@ -238,8 +238,11 @@ bool LookupBounds::contains(const glm::vec4& r) const {
     return true;
 }
 
-LookupBounds lookup_bounds(const SamplerState& s, const Texture& tex, const glm::vec3& coord, float lambda_base,
+LookupBounds lookup_bounds(const SamplerState& sampler, const Texture& tex, const glm::vec3& coord, float lambda_base,
                            float bias_shader, const LookupPrecision& p) {
+    // The wraps the reference applies (CubeWrap, sampler.hpp step 1): a GPU that clamps cube
+    // faces is verified against clamped faces.
+    const SamplerState s = effective_sampler(sampler, tex);
     validate_sampler(s, tex);
     if (p.coord_bits < 0 || p.coord_bits > 23 || p.subtexel_bits < 0 || p.subtexel_bits > 30 || p.weight_bits < 0 ||
         p.weight_bits > 30) {

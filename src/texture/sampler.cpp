@@ -243,8 +243,18 @@ float lod_from_gradients(const SamplerState& s, const Texture& tex, const glm::v
     return repro_log2(rho);
 }
 
-glm::vec4 sample_with_lod(const SamplerState& s, const Texture& tex, const glm::vec3& p, float lambda_base,
+SamplerState effective_sampler(const SamplerState& sampler, const Texture& tex) {
+    SamplerState s = sampler;
+    if (tex.target() == TextureTarget::cube_map && s.cube_wrap == CubeWrap::clamp_to_edge) {
+        s.wrap_s = s.wrap_t = TextureWrap::clamp_to_edge;
+    }
+    return s;
+}
+
+glm::vec4 sample_with_lod(const SamplerState& sampler, const Texture& tex, const glm::vec3& p, float lambda_base,
                           float bias_shader) {
+    // CubeWrap::clamp_to_edge (sampler.hpp, step 1): a cube map's wraps as that choice applies them.
+    const SamplerState s = effective_sampler(sampler, tex);
     validate_sampler(s, tex);
     // Step 3.
     const float bias = std::clamp(s.lod_bias + bias_shader, -kMaxTextureLodBias, kMaxTextureLodBias);

@@ -233,6 +233,36 @@ TEST_CASE("a cube-map direction on a face edge accepts either face") {
     CHECK_FALSE(y.contains({0, 0, 0, 1}));
 }
 
+TEST_CASE("CubeWrap::clamp_to_edge: the bounds of a REPEAT cube lookup at a face edge are those of CLAMP_TO_EDGE") {
+    // Texel (i, j) of every face holds i + 10 j (r32f, 4 x 4). +X at r = (1, 0.25, 0.875): s = 0.0625,
+    // t = 0.375 (sampler test): LINEAR reads columns 3 and 0 with α = 0.75 under REPEAT (10.75), column
+    // 0 twice when clamped (10).
+    Texture cube = Texture::make_cube(TextureFormat::r32f, 4, 1);
+    std::vector<glm::vec4> texels;
+    for (int j = 0; j < 4; ++j) {
+        for (int i = 0; i < 4; ++i) texels.emplace_back(static_cast<float>(i + 10 * j));
+    }
+    for (int face = 0; face < 6; ++face) cube.set_image(0, face, 4, 4, texels);
+    const glm::vec3 edge(1.0f, 0.25f, 0.875f);
+    SamplerState s = filters(TextureFilter::linear, TextureFilter::linear, TextureWrap::repeat);
+    LookupPrecision p;  // CTS's defaults: 22 coordinate bits, 8 sub-texel, 8 weight
+    const LookupBounds specified = lookup_bounds(s, cube, edge, 0.0f, 0.0f, p);
+    CHECK(specified.contains({10.75f, 0, 0, 1}));
+    CHECK_FALSE(specified.contains({10.0f, 0, 0, 1}));
+    s.cube_wrap = CubeWrap::clamp_to_edge;
+    const LookupBounds clamped = lookup_bounds(s, cube, edge, 0.0f, 0.0f, p);
+    CHECK(clamped.contains({10.0f, 0, 0, 1}));
+    CHECK_FALSE(clamped.contains({10.75f, 0, 0, 1}));
+    SamplerState edge_wraps = filters(TextureFilter::linear, TextureFilter::linear, TextureWrap::clamp_to_edge);
+    const LookupBounds reference = lookup_bounds(edge_wraps, cube, edge, 0.0f, 0.0f, p);
+    for (int k = 0; k < 4; ++k) {
+        CHECK(clamped.lo[k] == reference.lo[k]);
+        CHECK(clamped.hi[k] == reference.hi[k]);
+    }
+    // The reference's own clamped result is inside the clamped bounds.
+    CHECK(clamped.contains(sample_with_lod(s, cube, edge, 0.0f)));
+}
+
 TEST_CASE("bad verifier input is a one-line InputError") {
     const Texture t = ramp_1d({0.0f, 1.0f});
     const SamplerState s = filters(TextureFilter::linear, TextureFilter::linear, TextureWrap::repeat);

@@ -372,3 +372,68 @@ TEST_CASE("bad sampler states are one-line InputErrors -- NaN and huge coordinat
         CHECK(textureLod(ok, t, glm::vec2(0.5f), x).x == 0.0f);  // NaN, inf LODs clamp
     }
 }
+
+TEST_CASE("CubeWrap: clamp_to_edge samples a cube face as CLAMP_TO_EDGE whatever the wraps, as_specified applies them") {
+    // A 4 x 4 r32f cube, one level; texel (i, j) of every face holds i + 10 j + 100 face.
+    Texture cube = Texture::make_cube(TextureFormat::r32f, 4, 1);
+    for (int face = 0; face < 6; ++face) {
+        std::vector<glm::vec4> texels;
+        for (int j = 0; j < 4; ++j) {
+            for (int i = 0; i < 4; ++i) texels.emplace_back(static_cast<float>(i + 10 * j + 100 * face));
+        }
+        cube.set_image(0, face, 4, 4, texels);
+    }
+    // +X with r = (1, 0.25, 0.875): s = (−0.875 + 1)/2 = 0.0625, t = (−0.25 + 1)/2 = 0.375 (Table
+    // 8.19), all exact. u' = 0.25 − 0.5 = −0.25: i0 = −1, α = 0.75; v' = 1.5 − 0.5 = 1: j0 = 1, β = 0.
+    const glm::vec3 edge(1.0f, 0.25f, 0.875f);
+    REQUIRE(cube_face_coord(edge).face == 0);
+    REQUIRE(cube_face_coord(edge).s == 0.0625f);
+    REQUIRE(cube_face_coord(edge).t == 0.375f);
+    SamplerState s = filters(TextureFilter::linear, TextureFilter::linear, TextureWrap::repeat);
+    CHECK(s.cube_wrap == CubeWrap::as_specified);  // GL's reading is the default
+    // REPEAT as specified: texel −1 wraps to column 3, (1 − α)·13 + α·10.
+    CHECK(texture(s, cube, edge).x == 0.25f * 13.0f + 0.75f * 10.0f);
+    // Clamped: column 0 on both sides, 10.
+    s.cube_wrap = CubeWrap::clamp_to_edge;
+    CHECK(texture(s, cube, edge).x == 10.0f);
+
+    // clamp_to_edge is the same lookup with CLAMP_TO_EDGE wraps, bit for bit, for every wrap,
+    // filter and LOD on random directions; REPEAT differs from it somewhere near the edges.
+    Texture mipmapped = Texture::make_cube(TextureFormat::rgba32f, 8);
+    Random random{13};
+    for (int face = 0; face < 6; ++face) {
+        std::vector<glm::vec4> texels;
+        for (int n = 0; n < 64; ++n) texels.emplace_back(random.unit(), random.unit(), random.unit(), random.unit());
+        mipmapped.set_image(0, face, 8, 8, texels);
+    }
+    mipmapped.generate_mipmaps();
+    int repeat_differs = 0;
+    for (int n = 0; n < 2000; ++n) {
+        const TextureWrap wrap = static_cast<TextureWrap>(n % 4);
+        SamplerState clamped = filters(static_cast<TextureFilter>(random.next() % 6), static_cast<TextureFilter>(random.next() % 2), wrap);
+        clamped.cube_wrap = CubeWrap::clamp_to_edge;
+        SamplerState edge_wraps = clamped;
+        edge_wraps.cube_wrap = CubeWrap::as_specified;
+        edge_wraps.wrap_s = edge_wraps.wrap_t = TextureWrap::clamp_to_edge;
+        SamplerState specified = clamped;
+        specified.cube_wrap = CubeWrap::as_specified;
+        const glm::vec3 r(2.0f * random.unit() - 1.0f, 2.0f * random.unit() - 1.0f, 2.0f * random.unit() - 1.0f);
+        if (!(std::fabs(r.x) + std::fabs(r.y) + std::fabs(r.z) > 0.01f)) continue;
+        const float lambda = 4.0f * random.unit() - 1.0f;
+        const glm::vec4 a = sample_with_lod(clamped, mipmapped, r, lambda), b = sample_with_lod(edge_wraps, mipmapped, r, lambda);
+        CAPTURE(n);
+        for (int k = 0; k < 4; ++k) CHECK(a[k] == b[k]);
+        if (wrap == TextureWrap::repeat && sample_with_lod(specified, mipmapped, r, lambda) != a) ++repeat_differs;
+    }
+    CHECK(repeat_differs > 0);
+
+    // Other targets ignore it: a 2-D REPEAT lookup across the edge still wraps.
+    Texture flat = Texture::make_2d(TextureFormat::r32f, 4, 4, 1);
+    std::vector<glm::vec4> columns;
+    for (int n = 0; n < 16; ++n) columns.emplace_back(static_cast<float>(n % 4));
+    flat.set_image(0, 0, 4, 4, columns);
+    CHECK(texture(s, flat, glm::vec2(0.0625f, 0.375f)).x == 0.25f * 3.0f);
+    CHECK(effective_sampler(s, flat).wrap_s == TextureWrap::repeat);
+    CHECK(effective_sampler(s, cube).wrap_s == TextureWrap::clamp_to_edge);
+    CHECK(effective_sampler(s, cube).wrap_t == TextureWrap::clamp_to_edge);
+}

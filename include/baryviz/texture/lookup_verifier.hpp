@@ -8,6 +8,10 @@
 // verifier says which answers a GPU may give instead.
 //
 // How the interval is built (each step widens, none narrows; sampler.hpp numbers the steps):
+//   * Wraps: those the reference applies (effective_sampler, sampler.hpp): with
+//     SamplerState::cube_wrap = CubeWrap::clamp_to_edge a cube map's faces are bounded as
+//     CLAMP_TO_EDGE whatever wrap_s and wrap_t are -- set it to verify llvmpipe, or any GPU that
+//     clamps non-seamless cube faces, against the lookups it can produce.
 //   * Coordinates: each of s, t (and the direction of a cube map) may be off by
 //     err(x) = 2^(e − coord_bits) where 2^e ≤ |x| < 2^(e+1) (CTS computeFloatingPointError: the
 //     bits beyond coord_bits are garbage; 2^-126 for x = 0). Cube maps: every face whose axis is

@@ -17,7 +17,11 @@
 //       +Z (r_x, −r_y, r_z)   −Z (−r_x, −r_y, r_z)
 //     s = (s_c / |m_a| + 1) · 0.5, t = (t_c / |m_a| + 1) · 0.5 (§8.13); the face is then
 //     sampled as a 2-D image with the sampler's wrap modes (TEXTURE_CUBE_MAP_SEAMLESS off, GL's
-//     default: no filtering across faces).
+//     default: no filtering across faces) -- GL 4.6 §8.13 read literally: "the (s, t) are then
+//     processed as for a two-dimensional texture", wraps included. SamplerState::cube_wrap =
+//     CubeWrap::clamp_to_edge instead applies CLAMP_TO_EDGE to both face coordinates whatever
+//     wrap_s and wrap_t say, as Mesa's llvmpipe (and softpipe) sample a non-seamless cube map:
+//     for verifying such a GPU (effective_sampler below; the lookup verifier applies it too).
 //  2. λ_base (§8.14.1): the derivatives' scale factor. With dP/dx, dP/dy given (textureGrad, or
 //     the quad's fine derivatives for the implicit texture()): for each of x and y,
 //       ∂u = ∂s · w_b, ∂v = ∂t · h_b  (w_b × h_b: the size of level_base; ∂v = 0 for 1-D),
@@ -90,6 +94,17 @@ enum class TextureFilter : std::uint8_t {
 };
 enum class TextureWrap : std::uint8_t { repeat, clamp_to_edge, mirrored_repeat, clamp_to_border };
 
+// How a cube map's face coordinates (s, t) are wrapped (step 1). as_specified: with wrap_s and
+// wrap_t, as GL 4.6 §8.13 reads (the reference's default). clamp_to_edge: CLAMP_TO_EDGE on both,
+// whatever wrap_s and wrap_t are -- what Mesa's llvmpipe does (measured, Mesa 22.3.6: every
+// float-format cube lookup it returns outside the verifier's bounds under REPEAT,
+// MIRRORED_REPEAT or CLAMP_TO_BORDER is inside under CLAMP_TO_EDGE; tests/gl/
+// test_texture_vs_reference.cpp), so a user verifying llvmpipe, or a GPU that does the same,
+// asks for it. The two differ only where a face coordinate's texel footprint leaves the face:
+// LINEAR within half a texel of a face edge, or any coordinate a GPU's error pushes past it.
+// Not a GL state: the GL backend (gl/texture.hpp) ignores it. Other targets ignore it.
+enum class CubeWrap : std::uint8_t { as_specified, clamp_to_edge };
+
 // GL's MAX_TEXTURE_LOD_BIAS here (GL's minimum is 2; llvmpipe reports 16).
 inline constexpr float kMaxTextureLodBias = 16.0f;
 
@@ -107,7 +122,13 @@ struct SamplerState {
     float lod_bias = 0.0f;
     int base_level = 0;
     int max_level = 1000;
+    CubeWrap cube_wrap = CubeWrap::as_specified;  // the reference's own choice, not GL state (above)
 };
+
+// The sampler as the lookup applies it to `tex`: a copy with wrap_s = wrap_t = CLAMP_TO_EDGE for
+// a cube map sampled with cube_wrap = CubeWrap::clamp_to_edge, else `sampler` unchanged.
+// sample_with_lod (so every GLSL function here) and the lookup verifier call it first.
+SamplerState effective_sampler(const SamplerState& sampler, const Texture& tex);
 
 // The InputError checks above (every sampling function runs them).
 void validate_sampler(const SamplerState& sampler, const Texture& tex);
