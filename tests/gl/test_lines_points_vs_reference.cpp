@@ -11,6 +11,8 @@
 // that: every differing pixel is within 1/256 px of a diamond boundary, and fewer than 1 in 1000.
 // Wide lines (GL 4.6 §14.5.2.1 in the reference, llvmpipe's parallelograms): identical at odd
 // widths, about 1.3% of the pixels differ at even widths (the end pixels, see that test).
+// At 4 samples (GL 4.6 §14.4.3's squares, §14.5.4's rectangles): points identical per sample,
+// lines within a fraction of a sub-pixel step of a rectangle's boundary (under 0.2% of samples).
 #include "gl_test_support.hpp"
 
 #include "baryviz/gl/draw.hpp"
@@ -434,5 +436,149 @@ TEST_CASE("points of sizes 1..5 and fractional: coverage and gl_PointCoord again
                 if (!coords) CHECK(d.pixels == 0);
             }
         }
+    }
+}
+
+namespace {
+
+// The same draw at 4 samples (llvmpipe's only count) into a multisampled Framebuffer and a
+// multisampled OffscreenTarget: every sample of both, sample by sample.
+std::pair<std::vector<ImageRGBA8>, std::vector<ImageRGBA8>> render_both_msaa(const Case& c, float line_width) {
+    constexpr int samples = 4;
+    RenderState state;
+    state.viewport = {0, 0, kSize, kSize};
+    state.depth_test = DepthTest::off;
+    Framebuffer fb(kSize, kSize, ColorFormat::rgba8, samples);
+    fb.clear(glm::vec4(0.0f));
+    const std::span<const LpVertex> v(c.vertices);
+    const PointLineState raster{1.0f, line_width};
+    if (c.indices.empty()) {
+        draw_arrays(fb, state, LpVertexShader{}, IdShader{}, v, c.topology, 0, c.vertices.size(), raster);
+    } else {
+        draw_elements(fb, state, LpVertexShader{}, IdShader{}, v, c.topology, std::span<const std::uint32_t>(c.indices), c.restart, raster);
+    }
+    const gl::OffscreenTarget target(kSize, kSize, samples);
+    target.bind();
+    static const gl::Program* ids = new gl::Program(gl::ProgramText{kVertexGlsl, "", kIdGlsl});
+    ids->use();
+    gl::apply_render_state(state);
+    gl::clear(glm::vec4(0.0f));
+    const gl::VertexAttribute layout[] = {
+        {0, 2, offsetof(LpVertex, position)}, {1, 1, offsetof(LpVertex, id)}, {2, 1, offsetof(LpVertex, size)}};
+    const gl::PointLineDraw pl{{1.0f, line_width}, true};
+    if (c.indices.empty()) {
+        gl::draw_arrays(v, layout, c.topology, pl);
+    } else {
+        gl::draw_elements(v, layout, c.topology, std::span<const std::uint32_t>(c.indices), c.restart, pl);
+    }
+    std::pair<std::vector<ImageRGBA8>, std::vector<ImageRGBA8>> out;
+    for (int s = 0; s < samples; ++s) {
+        out.first.push_back(fb.read_sample_rgba8(s));
+        out.second.push_back(target.read_sample_rgba8(s));
+    }
+    return out;
+}
+
+// How far sample point p (window pixels) lies from the boundary of the nearest primitive's
+// region: a point's square of side `size`, or a segment's rectangle of width w (GL 4.6 §14.4.3,
+// §14.5.4), |signed distance|, the box distance max(...) of the region's half-planes.
+double region_margin(const Case& c, const glm::dvec2& p, double w) {
+    const std::vector<std::uint32_t> list =
+        c.indices.empty() ? assemble_primitive_list(c.topology, static_cast<std::uint32_t>(c.vertices.size()))
+                          : assemble_primitive_list(c.topology, std::span<const std::uint32_t>(c.indices), c.restart);
+    double best = 1e9;
+    if (c.topology == PrimitiveTopology::points) {
+        for (const std::uint32_t i : list) {
+            const glm::dvec2 q(c.vertices[i].position);
+            const double half = 0.5 * c.vertices[i].size;
+            best = std::min(best, std::abs(std::max(std::abs(p.x - q.x), std::abs(p.y - q.y)) - half));
+        }
+        return best;
+    }
+    for (std::size_t i = 0; i + 1 < list.size(); i += 2) {
+        const glm::dvec2 a(c.vertices[list[i]].position), b(c.vertices[list[i + 1]].position);
+        const glm::dvec2 d = b - a;
+        const double len = std::sqrt(glm::dot(d, d));
+        if (len == 0.0) continue;
+        const double u = glm::dot(p - a, d) / len, across = (d.x * (p.y - a.y) - d.y * (p.x - a.x)) / len;
+        best = std::min(best, std::abs(std::max({-u, u - len, std::abs(across) - 0.5 * w})));
+    }
+    return best;
+}
+
+struct MsaaDiff {
+    long long samples = 0, drawn = 0, differ = 0, coverage = 0;
+    double worst = 0.0;  // largest region_margin of a sample that differs
+};
+
+MsaaDiff compare_msaa(const Case& c, double w, const std::vector<ImageRGBA8>& reference, const std::vector<ImageRGBA8>& gpu) {
+    MsaaDiff d;
+    const SamplePattern pattern = standard_sample_pattern(4);
+    for (int s = 0; s < 4; ++s) {
+        for (int y = 0; y < kSize; ++y) {
+            for (int x = 0; x < kSize; ++x) {
+                const std::uint8_t* a = reference[s].at(x, kSize - 1 - y);
+                const std::uint8_t* b = gpu[s].at(x, kSize - 1 - y);
+                ++d.samples;
+                d.drawn += a[3] != 0 ? 1 : 0;
+                if (std::memcmp(a, b, 4) == 0) continue;
+                ++d.differ;
+                if ((a[3] != 0) != (b[3] != 0)) ++d.coverage;
+                // Coverage, or which of two primitives wrote last: either way a sample near a boundary.
+                const glm::dvec2 p(x + pattern.position[s].x, y + pattern.position[s].y);
+                d.worst = std::max(d.worst, region_margin(c, p, w));
+            }
+        }
+    }
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("points and lines at 4 samples: coverage per sample against llvmpipe") {
+    BARYVIZ_REQUIRE_LLVMPIPE(renderer);
+    (void)renderer;
+    BARYVIZ_REQUIRE_FMA();
+    std::mt19937 rng(1404);
+    // Points of sizes 1..5 and fractional, anywhere on the 1/256 grid.
+    {
+        MsaaDiff total;
+        for (const float size : {1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 1.5f, 2.5f, 3.75f}) {
+            Case c;
+            c.topology = PrimitiveTopology::points;
+            c.vertices = random_vertices(rng, 40, 0, size);
+            const auto [reference, gpu] = render_both_msaa(c, 1.0f);
+            const MsaaDiff d = compare_msaa(c, 1.0, reference, gpu);
+            total.samples += d.samples, total.drawn += d.drawn, total.differ += d.differ, total.coverage += d.coverage;
+            total.worst = std::max(total.worst, d.worst);
+        }
+        MESSAGE("msaa points: " << total.drawn << " reference samples drawn, " << total.differ << " differ (" << total.coverage
+                                << " in coverage, each within " << total.worst * 256.0 << " / 256 px of a square's side)");
+        // Measured: identical (0 of 11 188 samples): llvmpipe's point squares at 4x are GL's.
+        CHECK(total.drawn > 8 * 40 * 4);
+        CHECK(total.differ == 0);
+    }
+    // Lines, strips and loops, widths 1, 2 and 3.
+    for (const float width : {1.0f, 2.0f, 3.0f}) {
+        MsaaDiff total;
+        for (PrimitiveTopology t : {PrimitiveTopology::lines, PrimitiveTopology::line_strip, PrimitiveTopology::line_loop}) {
+            for (int repeat = 0; repeat < 10; ++repeat) {
+                const Case c = random_line_case(rng, t, repeat % 3, 0);
+                const auto [reference, gpu] = render_both_msaa(c, width);
+                const MsaaDiff d = compare_msaa(c, width, reference, gpu);
+                total.samples += d.samples, total.drawn += d.drawn, total.differ += d.differ, total.coverage += d.coverage;
+                total.worst = std::max(total.worst, d.worst);
+            }
+        }
+        MESSAGE("msaa lines, width " << width << ": " << total.drawn << " reference samples drawn, " << total.differ << " differ ("
+                                     << total.coverage << " in coverage, each within " << total.worst * 256.0
+                                     << " / 256 px of a rectangle's boundary)");
+        // llvmpipe draws multisampled lines as the same rectangles (GL 4.6 §14.5.4) through its
+        // triangle setup, in its own sub-pixel precision: the samples within a fraction of a
+        // sub-pixel step of a side or an end differ (measured 29 of 18 646 at width 1, 25 of
+        // 30 035 at 2, 35 of 53 029 at 3, all within 0.44 / 256 px); bounded at 1 in 200.
+        CHECK(total.drawn > 30 * 40);
+        CHECK(total.worst < 1.0 / 256.0);
+        CHECK(total.differ * 200 < total.drawn);
     }
 }

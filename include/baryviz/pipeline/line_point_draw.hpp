@@ -58,9 +58,18 @@
 // Geometry stages that output points or line strips (geometry_output.hpp): the draw() overload at
 // the end of this header runs them on triangles and draws what they emit by these same rules.
 //
-// Does NOT: stippled or antialiased points and lines, geometry stages taking points or lines
-// (they take triangles), multisampled rasterization of points and lines (a framebuffer of more than
-// one sample is an InputError; fragments are at the pixel centre).
+// Multisampled framebuffers (Framebuffer::multisampled): coverage per sample -- a point is GL 4.6
+// §14.4.3's square of side gl_PointSize, a line §14.5.4's rectangle of the draw's width (not
+// rounded) from end to end (point_raster.hpp, line_raster.hpp: exact, ties by the triangles' fill
+// rule) -- and, as for triangles shaded per pixel (tile_raster.hpp), the shader once per pixel
+// with a covered sample, at the pixel centre (the same inputs as single-sample: t of the centre's
+// projection, gl_PointCoord of the centre); depth per sample (a point's is its own, a line's the
+// depth at the sample's projection onto the segment), tested and written per sample through
+// fragment_ops.hpp's sample members. Not applied to points and lines: per-sample shading, centroid
+// interpolation, gl_SampleMask and alpha-to-coverage (shader.hpp's multisample traits).
+//
+// Does NOT: stippled or antialiased (coverage-weighted) points and lines, geometry stages taking
+// points or lines (they take triangles).
 //
 // Cost: a tile receives every primitive whose bounding box meets it; a line walks only its
 // columns (or rows) inside the tile, 3 exact tests each, so a diagonal line L pixels long costs
@@ -562,7 +571,7 @@ void draw_shaded_points_lines(Framebuffer& fb, const RenderState& state, const F
 }
 
 // The checks draw_points_lines and the point / line geometry stages share: InputError for a
-// size or width that is not finite and > 0, an invalid state or a multisampled framebuffer.
+// size or width that is not finite and > 0, or an invalid state.
 inline void check_point_line_draw(const char* who, Framebuffer& fb, const RenderState& state, bool points,
                                  const PointLineState& raster) {
     if (!points && !(std::isfinite(raster.line_width) && raster.line_width > 0.0f)) {
@@ -572,10 +581,6 @@ inline void check_point_line_draw(const char* who, Framebuffer& fb, const Render
         throw InputError(std::string(who) + ": point size " + std::to_string(raster.point_size) + " is not finite and > 0");
     }
     validate_render_state(state, fb);
-    if (fb.samples() != 1) {
-        throw InputError(std::string(who) + ": a framebuffer of " + std::to_string(fb.samples()) +
-                         " samples (points and lines are rasterized single-sample only)");
-    }
 }
 
 }  // namespace detail
@@ -584,8 +589,7 @@ inline void check_point_line_draw(const char* who, Framebuffer& fb, const Render
 // lines: two a segment) of `vertices` into `fb`. draw_elements / draw_arrays (draw_primitives.hpp)
 // assemble GL's strips, loops and restarts into these lists. Throws InputError for an element out
 // of range, an odd element count for lines, another topology, a line width or a
-// point size (PointLineState) that is not finite and > 0, a multisampled framebuffer, or an
-// invalid state.
+// point size (PointLineState) that is not finite and > 0, or an invalid state.
 template <class VS, class FS>
     requires VertexStage<VS> && PointFragmentStage<FS, typename VS::Output>
 void draw_points_lines(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, const FS& fragment_shader,
@@ -640,8 +644,8 @@ concept GeometryOutputFragmentStage =
 // order) and drawn as draw_points_lines draws a point or line list: clipped, rasterized by GL's
 // rules (line_raster.hpp, point_raster.hpp), gl_PointSize from the output's flat `point_size`
 // member or raster.point_size, the line width raster.line_width. gl_PrimitiveID is the input
-// triangle's number k (geometry_output.hpp says why). Throws InputError as draw() does, and for a
-// multisampled framebuffer or a size or width draw_points_lines refuses.
+// triangle's number k (geometry_output.hpp says why). Multisampled framebuffers as above. Throws
+// InputError as draw() does, and for a size or width draw_points_lines refuses.
 // Memory: every emitted vertex of the draw at once (no batching), plus its classification.
 template <class VS, class GS, class FS>
     requires VertexStage<VS> && PointOrLineGeometryStage<GS, typename VS::Output> && GeometryOutputFragmentStage<FS, GS>
