@@ -40,7 +40,8 @@
 // (anything else is an InputError). On triangle topologies it may output triangle strips, points
 // or line strips (geometry_output.hpp); `raster` then gives the emitted points' size (unless their
 // flat `point_size` says) and lines' width. A fragment shader that takes only a PointFragment (reads
-// gl_PointCoord) draws points; with another topology it is an InputError.
+// gl_PointCoord) draws points, or the points a geometry stage with `output = GeometryOutput::points`
+// emits; with another topology or geometry stage it is an InputError (or does not compile).
 //
 // Limits: the assembled list holds three 32-bit indices per triangle: at most 3·(n − 2) for a
 // stream of n indices (a strip or fan), 12 bytes a triangle; an index out of range of
