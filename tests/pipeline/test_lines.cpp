@@ -347,8 +347,9 @@ TEST_CASE("lines: bad input is an InputError") {
     CHECK_THROWS_AS(draw_points_lines(fb, s, vs, fs, std::span<const glm::vec3>(v), PrimitiveTopology::lines,
                                       std::span<const std::uint32_t>(std::vector<std::uint32_t>{0})),
                     InputError);  // odd count
+    // A multisampled framebuffer is drawn per sample (test_msaa_points_lines.cpp), no longer refused.
     Framebuffer msaa(kW, kH, ColorFormat::rgba8, 4);
-    CHECK_THROWS_AS(draw_arrays(msaa, s, vs, fs, std::span<const glm::vec3>(v), PrimitiveTopology::lines, 0, 2), InputError);
+    CHECK_NOTHROW(draw_arrays(msaa, s, vs, fs, std::span<const glm::vec3>(v), PrimitiveTopology::lines, 0, 2));
     // Line lists: an odd last vertex draws nothing; a strip of one vertex nothing.
     CHECK(assemble_primitive_list(PrimitiveTopology::lines, 5) == std::vector<std::uint32_t>{0, 1, 2, 3});
     CHECK(assemble_primitive_list(PrimitiveTopology::line_strip, 1).empty());
