@@ -72,6 +72,15 @@ void add_scene_options(ArgParser& p) {
     p.flag("--unlit", "data modes: raw map colours, without the diffuse-light modulation");
     p.flag("--wireframe", "overlay the triangle edges, anti-aliased, of constant pixel width");
     p.option("--wireframe-width", "PX", "wireframe line width in pixels", "1");
+    p.option("--wireframe-style", "shader|lines",
+             "how the wireframe is drawn (implies --wireframe): shader (default: from the barycentrics' derivatives, "
+             "anti-aliased) or lines (the mesh's edges as GL lines of --wireframe-width px over the polygon-offset "
+             "surface)");
+    p.flag("--points", "draw every vertex as a GL point of --point-size px over the polygon-offset surface");
+    p.option("--point-size", "PX", "--points: the point size in pixels, 1 to 64", "5");
+    p.option("--blend", "OPACITY",
+             "draw the mode at OPACITY in (0, 1] over the Phong-lit surface (blending CONSTANT_ALPHA, "
+             "ONE_MINUS_CONSTANT_ALPHA; only the front surface blends), the lines and points at the same opacity");
     p.flag("--borders", "region modes: draw the region borders as lines");
     p.option("--antialias", "on|off", "region modes: blend the colours across region borders over one pixel (off: the "
                                       "thesis's hard max diagram, listings 1 and 4)",
@@ -141,6 +150,17 @@ void apply_scene_options(const ArgParser& p, const vis::RenderMode& mode, const 
     scene.lit = !p.has("--unlit");
     scene.wireframe = p.has("--wireframe");
     scene.wireframe_width = static_cast<float>(p.get_double("--wireframe-width"));
+    if (p.has("--wireframe-style")) {
+        const std::string style = p.get("--wireframe-style");
+        if (style != "shader" && style != "lines") {
+            throw InputError("--wireframe-style: expected shader or lines, got '" + style + "'");
+        }
+        scene.wireframe = style == "shader";
+        scene.wireframe_lines = style == "lines";
+    }
+    scene.points = p.has("--points");
+    scene.point_size = static_cast<float>(p.get_double("--point-size"));
+    if (p.has("--blend")) scene.blend = static_cast<float>(p.get_double("--blend"));
     scene.borders = p.has("--borders");
     const std::string aa = p.get("--antialias");
     if (aa != "on" && aa != "off") throw InputError("--antialias: expected on or off, got '" + aa + "'");

@@ -6,6 +6,8 @@
 #include "baryviz/gl/offscreen_target.hpp"
 #include "baryviz/util/error.hpp"
 #include "baryviz/vis/mode_inputs.hpp"
+#include "baryviz/vis/overlay_passes.hpp"
+#include "uniforms.hpp"
 
 #include <epoxy/gl.h>
 
@@ -42,6 +44,9 @@ struct Renderer::State {
     SourceOverrides overrides;
     std::map<std::string, std::unique_ptr<Program>> programs;  // by mode program + colour map
     GLuint vertex_array = 0, vertex_buffer = 0, index_buffer = 0, per_face_buffer = 0, per_face_texture = 0;
+    // Lines and points (vis/overlay_passes.hpp): the same vertex buffer, positions only, and the
+    // edges' GL_LINES indices.
+    GLuint overlay_array = 0, line_index_buffer = 0;
 
     State() {
         glGenVertexArrays(1, &vertex_array);
@@ -62,10 +67,18 @@ struct Renderer::State {
         attribute(1, 3, offsetof(vis::SurfaceVertex, normal));
         attribute(2, 1, offsetof(vis::SurfaceVertex, value));
         attribute(3, 3, offsetof(vis::SurfaceVertex, color));
+        glGenVertexArrays(1, &overlay_array);
+        glGenBuffers(1, &line_index_buffer);
+        glBindVertexArray(overlay_array);
+        glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, line_index_buffer);
+        attribute(0, 3, offsetof(vis::SurfaceVertex, position));
         glBindVertexArray(0);
     }
     ~State() {
         for (auto& [key, program] : programs) program.reset();
+        glDeleteBuffers(1, &line_index_buffer);
+        glDeleteVertexArrays(1, &overlay_array);
         glDeleteTextures(1, &per_face_texture);
         glDeleteBuffers(1, &per_face_buffer);
         glDeleteBuffers(1, &index_buffer);
@@ -80,6 +93,52 @@ struct Renderer::State {
             it = programs.emplace(key, std::make_unique<Program>(program_sources(mode, map), overrides)).first;
         }
         return *it->second;
+    }
+
+    // position.vert.glsl + overlay_color.frag.glsl: vis::PositionVertexShader +
+    // OverlayColorFragmentShader, the reference's lines and points. The sources are mode
+    // primitive-id's (position.vert.glsl and what it includes, the colour map's table generated)
+    // with the fragment stage replaced.
+    const Program& overlay_program(const vis::ColorMap& map) {
+        const std::string key = "/overlay-color/" + std::string(map.name());
+        auto it = programs.find(key);
+        if (it == programs.end()) {
+            ProgramSources sources = program_sources(vis::render_mode_by_name("primitive-id"), map);
+            sources.fragment = "overlay_color.frag.glsl";
+            it = programs.emplace(key, std::make_unique<Program>(sources, overrides)).first;
+        }
+        return *it->second;
+    }
+
+    // Passes 3 and 4 of vis::draw_scene_passes: GL_LINES of the edges at glLineWidth, GL_POINTS of
+    // every vertex at glPointSize, in plan.lines_state and points_state (LEQUAL, no depth write,
+    // blended once a pixel with --blend).
+    void draw_overlays(const vis::Scene& s, const vis::OverlayPasses& plan, const vis::ModeInputs& in) {
+        if (!plan.lines && !plan.points) return;
+        const Program& p = overlay_program(*in.coloring.map);
+        const glm::mat4& view_projection = in.view_projection;
+        const std::size_t vertex_count = in.vertices.size();
+        p.use();
+        p.set("view_projection", view_projection);
+        glBindVertexArray(overlay_array);
+        if (plan.lines) {
+            const std::vector<std::uint32_t> lines = vis::wireframe_line_indices(s.geometry->topology);
+            glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(std::uint32_t)),
+                         lines.data(), GL_STREAM_DRAW);
+            apply_render_state(plan.lines_state);
+            p.set("overlay_color", vis::kWireframeLineColor);
+            glLineWidth(plan.raster.line_width);
+            if (!lines.empty()) glDrawElements(GL_LINES, static_cast<GLsizei>(lines.size()), GL_UNSIGNED_INT, nullptr);
+            glLineWidth(1.0f);
+        }
+        if (plan.points) {
+            apply_render_state(plan.points_state);
+            p.set("overlay_color", vis::kPointColor);
+            glPointSize(plan.raster.point_size);
+            glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(vertex_count));
+            glPointSize(1.0f);
+        }
+        glBindVertexArray(0);
     }
 
     void upload(const vis::ModeInputs& in, bool per_face) {
@@ -124,11 +183,29 @@ void Renderer::draw(const vis::Scene& scene, const vis::RenderMode& mode, const 
     apply_render_state(s.state);
     clear(s.background);
 
+    // Lines, points, --blend: vis::draw_scene_passes' passes in its states (overlay_passes.hpp).
+    const bool passes = vis::has_overlay_passes(s);
+    const vis::OverlayPasses plan = passes ? vis::plan_overlay_passes(s, mode) : vis::OverlayPasses{};
+    if (plan.underlay) {
+        // Mode phong without overlays (vis::underlay_scene), from the same buffers.
+        const vis::RenderMode& phong = vis::render_mode_by_name("phong");
+        const Program& underlay = state_->program(phong, *in.coloring.map);
+        apply_render_state(plan.underlay_state);
+        underlay.use();
+        set_mode_uniforms(underlay, phong, s, in);
+        set_uniform(underlay, "overlay", vis::OverlayUniforms{});
+        glBindVertexArray(state_->vertex_array);
+        if (!in.indices.empty()) glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(in.indices.size()), GL_UNSIGNED_INT, nullptr);
+        glBindVertexArray(0);
+    }
+    if (passes) apply_render_state(plan.surface_state);
+
     program.use();
     set_mode_uniforms(program, mode, s, in);
     glBindVertexArray(state_->vertex_array);
     if (!in.indices.empty()) glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(in.indices.size()), GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
+    state_->draw_overlays(s, plan, in);
     const GLenum error = glGetError();
     if (error != GL_NO_ERROR) {
         throw std::runtime_error("OpenGL error " + std::to_string(error) + " drawing mode " + std::string(mode.name));

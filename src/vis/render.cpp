@@ -5,6 +5,7 @@
 #include "baryviz/util/error.hpp"
 #include "baryviz/vis/average_to_vertices.hpp"
 #include "baryviz/vis/colorbar.hpp"
+#include "baryviz/vis/overlay_passes.hpp"
 #include "baryviz/vis/scene.hpp"
 #include "baryviz/vis/shaders/debug.hpp"
 
@@ -289,7 +290,7 @@ Framebuffer render(const Scene& scene, const RenderMode& mode, ColorFormat forma
     prepare(p, scene);
     validate_scene(p.scene, mode);  // now with the element counts
     Framebuffer fb = scene_framebuffer(scene, format);
-    mode.draw(p.scene, scene_camera(p.scene), fb);
+    draw_scene_passes(p.scene, mode, scene_camera(p.scene), fb);  // the mode, or its passes with lines, points, --blend
     return fb;
 }
 
@@ -303,7 +304,7 @@ void render_into(const Scene& scene, const RenderMode& mode, Framebuffer& fb, Co
     } else {
         fb = scene_framebuffer(scene, format);
     }
-    mode.draw(p.scene, scene_camera(p.scene), fb);
+    draw_scene_passes(p.scene, mode, scene_camera(p.scene), fb);  // the mode, or its passes with lines, points, --blend
 }
 
 namespace {

@@ -2,6 +2,7 @@
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/pipeline/sample_pattern.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/vis/overlay_passes.hpp"
 #include "baryviz/vis/scene.hpp"
 
 #include <string>
@@ -61,6 +62,21 @@ void validate_scene(const Scene& scene, const RenderMode& mode) {
     if (scene.borders && !mode.regions) throw InputError("--borders applies to the region modes, not to " + name);
     if (!(scene.wireframe_width > 0.0f && scene.wireframe_width <= 64.0f)) {
         throw InputError("--wireframe-width: expected a width in (0, 64] pixels");
+    }
+    // Lines, points, --blend (overlay_passes.hpp). The negated comparisons also refuse NaN.
+    if (!(scene.point_size >= kMinPointSize && scene.point_size <= kMaxPointSize)) {
+        throw InputError("--point-size: expected a size in [1, 64] pixels");
+    }
+    if (scene.blend && !(*scene.blend > 0.0f && *scene.blend <= 1.0f)) {
+        throw InputError("--blend: expected an opacity in (0, 1]");
+    }
+    if (scene.blend && mode.name == "phong" && !scene.wireframe_lines && !scene.points) {
+        throw InputError("--blend: mode phong is the lit surface it would blend over; blend another mode, or "
+                         "--wireframe-style lines or --points over it");
+    }
+    if ((scene.wireframe_lines || scene.points) && scene.samples > 1) {
+        throw InputError("--wireframe-style lines and --points need --samples 1 (the reference rasterizes points and "
+                         "lines single-sample)");
     }
     if (!is_supported_sample_count(scene.samples)) {
         throw InputError("--samples: expected 1, 2, 4, 8 or 16, got " + std::to_string(scene.samples));

@@ -12,6 +12,10 @@
 //                  GL_ALWAYS or off) and depth write (glDepthMask); blending, dithering,
 //                  multisampling and scissoring off; the last vertex provokes flat outputs.
 //   background     glClearColor, depth cleared to 1.
+//   lines, points, --blend   the passes of vis/overlay_passes.hpp in its states: mode phong
+//                  first, the mode blended (glBlendFuncSeparate, glBlendColor) at GL_LEQUAL, both
+//                  with glPolygonOffset(factor, 1) under GL_LINES (glLineWidth) of the mesh's edges and
+//                  GL_POINTS (glPointSize) of its vertices (position.vert.glsl + overlay_color.frag.glsl).
 // What GL cannot follow: RenderState::subpixel_bits (the GPU snaps with its own
 // GL_SUBPIXEL_BITS; GlInfo says which), threads and tile size (which change nothing).
 //
@@ -34,7 +38,7 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     // Draws into the framebuffer bound now (it must be scene.width × scene.height): clears it,
-    // sets the state, one indexed draw. Validates the scene as vis::render does (InputError);
+    // sets the state, one indexed draw (more with lines, points or --blend). Validates the scene as vis::render does (InputError);
     // scene.geometry may be null (then it is built here). Throws InputError for a mode without
     // a GLSL counterpart.
     void draw(const vis::Scene& scene, const vis::RenderMode& mode, const vis::Camera& camera);

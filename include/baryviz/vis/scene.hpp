@@ -92,6 +92,11 @@ struct Scene {
     // --- Overlays -----------------------------------------------------------------------------
     bool wireframe = false;
     float wireframe_width = 1.0f;  // pixels
+    // GL-primitive overlays and translucency, drawn in passes (overlay_passes.hpp):
+    bool wireframe_lines = false;  // the mesh's edges as GL lines of wireframe_width px (--wireframe-style lines)
+    bool points = false;           // every vertex as a GL point of point_size px (--points)
+    float point_size = 5.0f;       // pixels (--point-size), in [1, 64]
+    std::optional<float> blend;    // --blend OPACITY in (0, 1]: the mode (and lines, points) over the Phong-lit surface
     bool borders = false;          // region modes: a line along every region border
     bool antialias = true;         // region modes: blend colours across region borders over a pixel
     int isolines = 0;              // interpolated modes: N isolines inside the display range
