@@ -157,7 +157,7 @@ TEST_CASE("msaa centroid: a vertical edge through a pixel puts the centroid on i
     }
 }
 
-TEST_CASE("msaa per-sample shading: gl_SampleID, gl_SamplePosition, gl_SampleMaskIn and the resolve") {
+TEST_CASE("msaa per-sample shading: gl_SampleID and gl_SamplePosition and gl_SampleMaskIn and the resolve") {
     // Shaded per sample, sample s gets gl_SampleID = s: a fully covered pixel resolves to
     // (0 + 1 + 2 + 3) / 4 / 4 = 0.375 in red; pixel 10, half covered by the band right of
     // x = 10 + 17/32 (samples 1 and 3), to ((1 + 3) / 4 + 0 + 0) / 4 = 0.25 over a cleared 0.
@@ -297,7 +297,7 @@ struct EverythingShader {
 };
 }  // namespace
 
-TEST_CASE("msaa shading: threads 1, 2, 7 and tile sizes 2, 8, 64 give identical samples") {
+TEST_CASE("msaa shading: threads 1 2 7 and tile sizes 2 8 64 give identical samples") {
     std::mt19937_64 rng(77);
     std::uniform_real_distribution<float> p(-2.0f, 66.0f), d(-9.0f, 9.0f), z(0.05f, 0.95f);
     std::vector<glm::vec3> v;
