@@ -351,7 +351,9 @@ constexpr bool fragment_shader_early_fragment_tests() {
 //   * center (the default): the pixel centre, GL's default without a qualifier;
 //   * centroid: the pixel centre when every sample of the pixel is covered, else the covered
 //     sample of lowest index (GL leaves "any location within the pixel and the primitive"; this
-//     is llvmpipe's rule, lp_bld_interp.c calc_centroid_offsets, and measured equal by
+//     is llvmpipe's rule, lp_bld_interp.c calc_centroid_offsets, applied to the pixel's whole
+//     coverage; llvmpipe sometimes shades one triangle's samples of a pixel in two invocations
+//     and applies it to each part: 379 of 11171 samples differ, each another legal centroid,
 //     tests/gl/test_msaa_shading_vs_reference.cpp). gl_FragCoord stays at the pixel centre;
 //     helper lanes (no covered sample) are evaluated at their centre;
 //   * sample: per-sample shading (below).
@@ -359,7 +361,8 @@ constexpr bool fragment_shader_early_fragment_tests() {
 //   static constexpr bool per_sample = true;
 //
 // is a shader that reads gl_SampleID or gl_SamplePosition (GLSL makes such a shader run per
-// sample). So does RenderState::min_sample_shading (glMinSampleShading). Shaded PER SAMPLE, the
+// sample). gl_SampleMaskIn, shaded per pixel, is the pixel's covered samples before any test
+// (llvmpipe's, where it shades the pixel in one invocation; see centroid above). So does RenderState::min_sample_shading (glMinSampleShading). Shaded PER SAMPLE, the
 // shader runs once for every covered sample that passes the early tests (with late tests, every
 // covered sample), in sample order, each invocation a quad of its own: the four lanes evaluated at
 // that sample's position in their pixels (helper lanes where the lane's pixel does not cover
