@@ -246,6 +246,23 @@ TEST_CASE("msaa gl_SampleMask: 0b0101 on a covered pixel writes exactly samples 
         for (int sample = 0; sample < 4; ++sample) CHECK(half.color(10, 9, sample) == glm::vec4(0.0f));
         CHECK(half.color(11, 9, 2) == glm::vec4(1.0f));
     }
+    // A sample the mask removes is neither tested nor updated: stencil INCR on depth pass
+    // (early tests), or INCR_WRAP on depth fail under a NEVER depth test (late tests: a failing
+    // fragment's update writes), counts samples 0 and 2 only.
+    for (const bool depth_fails : {false, true}) {
+        CAPTURE(depth_fails);
+        RenderState s = shading_state();
+        s.stencil.enabled = true;
+        s.stencil.front.dppass = s.stencil.back.dppass = StencilOp::incr;
+        s.stencil.front.dpfail = s.stencil.back.dpfail = StencilOp::incr_wrap;
+        s.depth_test = depth_fails ? DepthTest::never : DepthTest::always;
+        Framebuffer fb(kSize, kSize, ColorFormat::rgba8, 4);
+        draw_tris(fb, s, MaskShader{0b0101u}, band(3.0f, 29.0f));
+        for (int sample = 0; sample < 4; ++sample) {
+            const std::vector<std::uint8_t> st = fb.read_sample_stencil(sample);
+            CHECK(st[static_cast<std::size_t>(kSize - 1 - 8) * kSize + 8] == ((sample == 0 || sample == 2) ? 1 : 0));
+        }
+    }
     // Ignored on a single-sample framebuffer.
     Framebuffer single(kSize, kSize);
     draw_tris(single, shading_state(), MaskShader{0u}, band(3.0f, 29.0f));
