@@ -68,8 +68,9 @@ StencilState blend_once(int ref) {
 float surface_offset_factor(const Scene& scene) {
     float factor = 1.0f;
     if (scene.wireframe_lines) {
-        // The width as the rasterizer takes it (GL 4.6 §14.5.2.1: rounded, at least 1).
-        const float w = std::max(1.0f, std::floor(scene.wireframe_width + 0.5f));
+        // The width as the rasterizer takes it: rounded, at least 1, single-sample (GL 4.6
+        // §14.5.2.1); as it is, multisampled (§14.5.4). The larger of the two.
+        const float w = std::max({1.0f, std::floor(scene.wireframe_width + 0.5f), scene.wireframe_width});
         factor = std::max(factor, kLineOffsetPerPixel * w);
     }
     if (scene.points) factor = std::max(factor, scene.point_size);

@@ -74,10 +74,6 @@ void validate_scene(const Scene& scene, const RenderMode& mode) {
         throw InputError("--blend: mode phong is the lit surface it would blend over; blend another mode, or "
                          "--wireframe-style lines or --points over it");
     }
-    if ((scene.wireframe_lines || scene.points) && scene.samples > 1) {
-        throw InputError("--wireframe-style lines and --points need --samples 1 (the reference rasterizes points and "
-                         "lines single-sample)");
-    }
     if (!is_supported_sample_count(scene.samples)) {
         throw InputError("--samples: expected 1, 2, 4, 8 or 16, got " + std::to_string(scene.samples));
     }

@@ -31,9 +31,11 @@
 // so both wireframe styles look alike; the points are magenta. Both are far from the isolines'
 // light core and dark halo (overlays.hpp) and from every colour map's hues but the darkest.
 //
-// What it does NOT do: antialiased or multisampled points and lines (the reference rasterizes
-// them single-sample: --samples > 1 with lines or points is an InputError, validate_scene),
-// lines for region borders or isolines (those stay derivative-based), per-element colours.
+// With --samples N the passes draw into the multisampled framebuffer: lines and points are
+// covered per sample (line_point_draw.hpp: GL 4.6 §14.4.3, §14.5.4), depth and stencil per sample.
+//
+// What it does NOT do: antialiased (GL_LINE_SMOOTH) points and lines, lines for region borders
+// or isolines (those stay derivative-based), per-element colours.
 //
 // Limits: the offset is exact for a plane. Where the surface folds towards the viewer (a concave
 // edge seen at a grazing angle) a wide line or point can be partly hidden by the neighbouring
@@ -62,7 +64,8 @@ inline const glm::vec4 kPointColor{0.9f, 0.1f, 0.6f, 1.0f};
 // The surface's glPolygonOffset(factor, 1) under lines and points: factor 1 (the standard
 // recipe) for lines of width 1, kLineOffsetPerPixel · width for wider ones (a fragment of a line
 // w pixels wide lies up to w/2 pixels off the segment in the minor direction, and on a plane the
-// depth there differs from the segment's by at most (1 + √2)/4 · w · DZ), and the point size for
+// depth there differs from the segment's by at most (1 + √2)/4 · w · DZ; w rounded, or as given
+// when multisampled, whichever is larger), and the point size for
 // points (a square's corner is size/2 off in x and in y: at most size · DZ). So on a plane no
 // fragment of a line or a point is hidden by the surface it lies on (tests/vis).
 inline constexpr float kLineOffsetPerPixel = 0.625f;  // >= (1 + √2)/4 = 0.6036
