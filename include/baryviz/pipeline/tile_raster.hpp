@@ -402,70 +402,72 @@ template <class V, class FS>
             ops.sample_stencil_pass_update(site);
         }
     };
-    if (!ms.per_sample) {
-        for (int lane = 0; lane < kQuadLanes; ++lane) {
-            if (!derivatives && !(shaded & lane_bit(lane))) continue;
-            const int px = x + lane_dx(lane), py = y + lane_dy(lane);
-            Fragment<V>& f = quad[lane];
-            const bool at_centroid = where == Interpolation::centroid && cover[lane] != 0 && cover[lane] != ms.all;
-            const auto e = at_centroid ? edge_values_at_sample(t.edges, px, py, so, centroid_sample(cover[lane]))
-                                       : edge_values_at_pixel(t.edges, px, py);
-            fill_multisample_fragment(t, e, static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f, -1.0f, f);
-            if (at_centroid) {
-                // gl_FragCoord stays at the centre.
-                const auto c = edge_values_at_pixel(t.edges, px, py);
-                f.frag_coord.z = sample_depth(t, static_cast<double>(c[1]) * t.inv_twice_area,
-                                              static_cast<double>(c[2]) * t.inv_twice_area);
-                f.frag_coord.w = static_cast<float>(barycentrics_from_edges(c, t.inv_twice_area, t.inv_w).inv_w);
-            }
-            f.helper = cover[lane] == 0;
-            f.lane = lane;
-            f.quad = quad.data();
-            f.sample_mask_in = cover[lane];
-            f.sample_id = 0;
-            f.sample_position = glm::vec2(0.5f, 0.5f);
-        }
-        for (int lane = 0; lane < kQuadLanes; ++lane) {
-            if (!(shaded & lane_bit(lane))) continue;
-            const Fragment<V>& f = quad[lane];
-            glm::vec4 color(0.0f);
-            float frag_depth = fragment_shader_writes_depth<FS>() ? f.frag_coord.z : 0.0f;
-            std::uint32_t sample_mask = ~0u;
-            const FragmentResult verdict = run_fragment_shader(fs, f, color, frag_depth, sample_mask);
-            finish(lane, passed[lane], verdict, color, frag_depth, sample_mask);
-        }
-        return;
-    }
-    // Per sample: one quad invocation per sample that any lane passed, in sample order.
+    // One pass per pixel, or one per sample that any lane passed (in sample order), each a quad
+    // invocation: the lanes filled, then the shader on the lanes that run.
+    const int passes = ms.per_sample ? so.count : 1;
     const float unit = 1.0f / static_cast<float>(std::int64_t{1} << ms.subpixel_bits);
-    for (int s = 0; s < so.count; ++s) {
-        const std::uint32_t bit = 1u << s;
-        if (!(any_passed & bit)) continue;
-        // The sample's position in the pixel: its snapped offset from the centre plus 1/2.
-        const glm::vec2 pos(0.5f + static_cast<float>(so.dx[s]) * unit, 0.5f + static_cast<float>(so.dy[s]) * unit);
+    for (int pass = 0; pass < passes; ++pass) {
+        const std::uint32_t bit = 1u << pass;
+        if (ms.per_sample && !(any_passed & bit)) continue;
+        // Per sample: the sample's position in the pixel, its snapped offset from the centre + 1/2.
+        const glm::vec2 pos = ms.per_sample ? glm::vec2(0.5f + static_cast<float>(so.dx[pass]) * unit,
+                                                        0.5f + static_cast<float>(so.dy[pass]) * unit)
+                                            : glm::vec2(0.5f, 0.5f);
+        // The samples each lane's invocation writes in this pass.
+        std::array<std::uint32_t, kQuadLanes> runs{};
+        for (int lane = 0; lane < kQuadLanes; ++lane) runs[lane] = ms.per_sample ? (passed[lane] & bit) : passed[lane];
         for (int lane = 0; lane < kQuadLanes; ++lane) {
-            if (!derivatives && !(passed[lane] & bit)) continue;
+            if (!derivatives && runs[lane] == 0) continue;
             const int px = x + lane_dx(lane), py = y + lane_dy(lane);
             Fragment<V>& f = quad[lane];
-            const bool covered = (cover[lane] & bit) != 0;
-            fill_multisample_fragment(t, edge_values_at_sample(t.edges, px, py, so, s), static_cast<float>(px) + pos.x,
-                                      static_cast<float>(py) + pos.y, covered ? z[lane][s] : -1.0f, f);
-            f.helper = !covered;
+            if (ms.per_sample) {
+                const bool covered = (cover[lane] & bit) != 0;
+                fill_multisample_fragment(t, edge_values_at_sample(t.edges, px, py, so, pass), static_cast<float>(px) + pos.x,
+                                          static_cast<float>(py) + pos.y, covered ? z[lane][pass] : -1.0f, f);
+                f.helper = !covered;
+                f.sample_mask_in = cover[lane] & bit;
+                f.sample_id = pass;
+            } else {
+                const bool at_centroid = where == Interpolation::centroid && cover[lane] != 0 && cover[lane] != ms.all;
+                const auto e = at_centroid ? edge_values_at_sample(t.edges, px, py, so, centroid_sample(cover[lane]))
+                                           : edge_values_at_pixel(t.edges, px, py);
+                fill_multisample_fragment(t, e, static_cast<float>(px) + 0.5f, static_cast<float>(py) + 0.5f, -1.0f, f);
+                if (at_centroid) {
+                    // gl_FragCoord stays at the centre.
+                    const auto c = edge_values_at_pixel(t.edges, px, py);
+                    f.frag_coord.z = sample_depth(t, static_cast<double>(c[1]) * t.inv_twice_area,
+                                                  static_cast<double>(c[2]) * t.inv_twice_area);
+                    f.frag_coord.w = static_cast<float>(barycentrics_from_edges(c, t.inv_twice_area, t.inv_w).inv_w);
+                }
+                f.helper = cover[lane] == 0;
+                f.sample_mask_in = cover[lane];
+                f.sample_id = 0;
+            }
+            f.sample_position = pos;
             f.lane = lane;
             f.quad = quad.data();
-            f.sample_mask_in = cover[lane] & bit;
-            f.sample_id = s;
-            f.sample_position = pos;
         }
         for (int lane = 0; lane < kQuadLanes; ++lane) {
-            if (!(passed[lane] & bit)) continue;
+            if (runs[lane] == 0) continue;
             const Fragment<V>& f = quad[lane];
             glm::vec4 color(0.0f);
             float frag_depth = fragment_shader_writes_depth<FS>() ? f.frag_coord.z : 0.0f;
             std::uint32_t sample_mask = ~0u;
-            const FragmentResult verdict = run_fragment_shader(fs, f, color, frag_depth, sample_mask);
-            // Alpha-to-coverage and the written mask: only this sample's bit counts (write = bit).
-            finish(lane, bit, verdict, color, frag_depth, sample_mask);
+            // ONE call site of the shader in this function (the per-pixel and per-sample
+            // invocations share this loop), and for a shader that does not write gl_SampleMask the
+            // same run_fragment_shader instance as the single-sample path's, written here: a second
+            // call site, a wrapper (inline or not) or the five-parameter instance made GCC keep the
+            // phong shader out of line in the single-sample shade_quad, flatten or not (phong
+            // icosphere:2 at 1024², 1 thread: 1,778,626,379 -> 1,816,380,825 Ir, +2.1%, measured).
+            FragmentResult verdict;
+            if constexpr (fragment_shader_writes_sample_mask<FS>()) {
+                verdict = run_fragment_shader(fs, f, color, frag_depth, sample_mask);
+            } else {
+                verdict = run_fragment_shader(fs, f, color, frag_depth);
+            }
+            // Per sample, alpha-to-coverage and the written mask count for this sample alone
+            // (runs[lane] is its bit).
+            finish(lane, runs[lane], verdict, color, frag_depth, sample_mask);
         }
     }
 }
