@@ -28,11 +28,17 @@ Mesh grid_surface(int nu, int nv, bool periodic_u, bool periodic_v,
         return static_cast<std::uint32_t>(j * cols + i);
     };
     m.triangles.reserve(2 * static_cast<std::size_t>(nu) * nv);
+    m.corner_uvs.reserve(6 * static_cast<std::size_t>(nu) * nv);
+    // Texture coordinates per corner: grid point (i, j) at (i / nu, j / nv), so the whole grid
+    // covers [0, 1]^2 once; a periodic direction's last cell ends at 1, not at its first column's 0.
+    auto uv = [&](int i, int j) { return glm::dvec2(static_cast<double>(i) / nu, static_cast<double>(j) / nv); };
     for (int j = 0; j < nv; ++j) {
         for (int i = 0; i < nu; ++i) {
             const auto a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
             m.triangles.push_back({a, b, c});
             m.triangles.push_back({a, c, d});
+            m.corner_uvs.insert(m.corner_uvs.end(), {uv(i, j), uv(i + 1, j), uv(i + 1, j + 1)});
+            m.corner_uvs.insert(m.corner_uvs.end(), {uv(i, j), uv(i + 1, j + 1), uv(i, j + 1)});
         }
     }
     return m;
@@ -59,15 +65,29 @@ Mesh make_uv_sphere(int stacks, int slices) {
     const auto south = static_cast<std::uint32_t>(m.positions.size());
     m.positions.push_back({0.0, 0.0, -1.0});
     auto ring = [&](int i, int j) { return static_cast<std::uint32_t>(1 + (i - 1) * slices + (j % slices)); };
-    for (int j = 0; j < slices; ++j) m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+    // Texture coordinates per corner: (φ / 2π, 1 − θ / π) = (j / slices, 1 − i / stacks), so v = 1
+    // at the north pole; a pole corner takes the u of its triangle's middle, (j + ½) / slices.
+    auto uv = [&](int i, int j) {
+        return glm::dvec2(static_cast<double>(j) / slices, 1.0 - static_cast<double>(i) / stacks);
+    };
+    auto pole_uv = [&](int i, int j) { return glm::dvec2((j + 0.5) / slices, 1.0 - static_cast<double>(i) / stacks); };
+    for (int j = 0; j < slices; ++j) {
+        m.triangles.push_back({0, ring(1, j), ring(1, j + 1)});
+        m.corner_uvs.insert(m.corner_uvs.end(), {pole_uv(0, j), uv(1, j), uv(1, j + 1)});
+    }
     for (int i = 1; i + 1 < stacks; ++i) {
         for (int j = 0; j < slices; ++j) {
             const auto a = ring(i, j), b = ring(i + 1, j), c = ring(i + 1, j + 1), d = ring(i, j + 1);
             m.triangles.push_back({a, b, c});
             m.triangles.push_back({a, c, d});
+            m.corner_uvs.insert(m.corner_uvs.end(), {uv(i, j), uv(i + 1, j), uv(i + 1, j + 1)});
+            m.corner_uvs.insert(m.corner_uvs.end(), {uv(i, j), uv(i + 1, j + 1), uv(i, j + 1)});
         }
     }
-    for (int j = 0; j < slices; ++j) m.triangles.push_back({ring(stacks - 1, j), south, ring(stacks - 1, j + 1)});
+    for (int j = 0; j < slices; ++j) {
+        m.triangles.push_back({ring(stacks - 1, j), south, ring(stacks - 1, j + 1)});
+        m.corner_uvs.insert(m.corner_uvs.end(), {uv(stacks - 1, j), pole_uv(stacks, j), uv(stacks - 1, j + 1)});
+    }
     m.source = "uvsphere:" + std::to_string(stacks) + "," + std::to_string(slices);
     return m;
 }

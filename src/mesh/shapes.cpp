@@ -3,6 +3,7 @@
 #include "baryviz/mesh/text_scan.hpp"
 #include "baryviz/util/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
@@ -166,8 +167,32 @@ Mesh make_shape(const std::string& spec, int threads, const ShapeLimits& limits)
     } else if (name == "fan") {
         m = make_fan();
     }
+    if (m.corner_uvs.empty()) add_box_uvs(m);
     m.source = spec;
     return m;
+}
+
+void add_box_uvs(Mesh& mesh) {
+    const BoundingBox box = bounding_box(mesh);
+    const glm::dvec3 extent = box.max - box.min;
+    const double side = std::max({extent.x, extent.y, extent.z});
+    const double scale = side > 0.0 ? 1.0 / side : 1.0;
+    mesh.corner_uvs.clear();
+    mesh.corner_uvs.reserve(3 * mesh.triangles.size());
+    for (const Triangle& t : mesh.triangles) {
+        const glm::dvec3 a = mesh.positions[t[0]], b = mesh.positions[t[1]], c = mesh.positions[t[2]];
+        const glm::dvec3 e1 = b - a, e2 = c - a;
+        const glm::dvec3 n{e1.y * e2.z - e1.z * e2.y, e1.z * e2.x - e1.x * e2.z, e1.x * e2.y - e1.y * e2.x};
+        const double ax = std::fabs(n.x), ay = std::fabs(n.y), az = std::fabs(n.z);
+        // The axis the face is most nearly perpendicular to (ties: x, then y); the other two, in
+        // cyclic order, are u and v.
+        const int k = (ax >= ay && ax >= az) ? 0 : (ay >= az ? 1 : 2);
+        const int iu = (k + 1) % 3, iv = (k + 2) % 3;
+        for (int corner = 0; corner < 3; ++corner) {
+            const glm::dvec3& p = mesh.positions[t[corner]];
+            mesh.corner_uvs.emplace_back((p[iu] - box.min[iu]) * scale, (p[iv] - box.min[iv]) * scale);
+        }
+    }
 }
 
 Mesh make_fan() {

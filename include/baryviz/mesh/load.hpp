@@ -48,6 +48,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace baryviz {
@@ -74,6 +75,18 @@ Mesh load_mesh(const std::string& path, const LoadOptions& options = {});
 Mesh load_obj(const std::string& path, const LoadLimits& limits = {});
 Mesh load_off(const std::string& path, const LoadLimits& limits = {});
 Mesh load_ply(const std::string& path, const LoadLimits& limits = {});
+
+// The diffuse texture an OBJ file's material names (mode texture): the material in effect at the
+// file's first face (its last `usemtl` before it), looked up in the `mtllib` files in their
+// order (each relative to the OBJ file's directory unless absolute), read with tinyobjloader's
+// MTL parser (its `map_Kd` with the options it knows, -s, -o, -bm, ..., removed); the map's path
+// is returned relative to the .mtl file's directory (unless absolute). Only that one texture:
+// faces under other materials are drawn with it too.
+// None (nullopt) when the first face has no material, the file names no material library, or the
+// material has no map_Kd. InputError (one line, naming the OBJ file and line) when a material
+// library cannot be read (missing, too large: max_file_bytes) or none of them defines the
+// material. Whether the map itself can be read is the caller's to find out (it names the path).
+std::optional<std::string> obj_diffuse_map(const std::string& obj_path, const LoadLimits& limits = {});
 
 // The extensions load_mesh understands, for help texts: ".obj, .off, .ply".
 const char* supported_mesh_extensions();

@@ -18,6 +18,15 @@
 //                                     obtuse ones (the averaging regions of thesis §3.3.1)
 // Which parameters there are, their defaults and ranges: shape_catalog().
 //
+// Texture coordinates (Mesh::corner_uvs, for mode texture): the parameter-grid shapes have them,
+// the grid's (i / U, j / V) on every corner so that the grid covers [0, 1]² once -- torus (u
+// around the axis, v around the tube), cylinder (u around, v up), saddle (x, y from −1 to 1 as u,
+// v from 0 to 1), uvsphere ((φ / 2π, 1 − θ / π): v = 1 at the north pole, a pole corner at its
+// triangle's middle u). A periodic direction's seam keeps both ends: the last column's corners
+// have u = 1, the first column's u = 0. The other shapes (icosphere, genus2, bumpy-sphere, cube,
+// fan) have no natural parameterization: make_shape gives them add_box_uvs's box projection
+// (exact per side for the cube, the plane's own x, y for the fan).
+//
 // Limits (ShapeLimits): a spec is a few bytes, so what it may cost is capped before anything is
 // built -- at most max_triangles triangles (default 2^22 = 4,194,304: torus:1,0.4,2048,1024 has
 // exactly that many and takes 1.5 GB and 14 s to render with curvature; measured with
@@ -76,6 +85,12 @@ Mesh make_saddle(int n, double c);
 Mesh make_bumpy_sphere(int level, double amplitude);
 Mesh make_cube(int n);
 Mesh make_fan();
+
+// Box projection: per triangle, the axis k its normal is nearest to (the largest |n_k| of the
+// cross product of its edges, ties to x then y), and every corner's UV = its two other
+// coordinates (k+1, k+2 mod 3) minus the bounding box's minimum, divided by the box's largest
+// side: the mesh's box maps into [0, 1]² per side, squares stay square. Replaces corner_uvs.
+void add_box_uvs(Mesh& mesh);
 
 // The radial displacement of bumpy-sphere: radius(p) = 1 + amplitude · bumpy_sphere_bump(p) for
 // a unit vector p (exposed for tests that compare against the smooth surface).
