@@ -4,9 +4,13 @@
 #include "baryviz/mesh/shapes.hpp"
 #include "baryviz/mesh/weld.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/vis/texture_mode.hpp"
 
 #include <cstdint>
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace baryviz::cli {
@@ -70,6 +74,52 @@ Mesh mesh_from_arguments(const ArgParser& parser, int threads) {
     Mesh mesh = make_shape(parser.get("--shape"), threads, shape_limits);
     if (options.weld) weld_vertices(mesh);
     return mesh;
+}
+
+void add_texture_options(ArgParser& parser) {
+    parser.option("--texture", "FILE|checker",
+                  "mode texture: the PNG to sample at the mesh's texture coordinates (bottom row at v = 0), or "
+                  "'checker' for the built-in 8x8 checker; default: the OBJ material's map_Kd, the checker for a --shape");
+    parser.flag("--colormap-texture", "data modes: look the colour map up in a 1D RGBA32F texture of its table "
+                                      "(GL_LINEAR, CLAMP_TO_EDGE), as a GPU can, instead of in the table");
+}
+
+std::vector<NamedInput> texture_input_files(const ArgParser& parser) {
+    if (parser.has("--texture") && parser.get("--texture") != vis::kBuiltinCheckerName) {
+        return {{"--texture", parser.get("--texture")}};
+    }
+    return {};
+}
+
+void apply_texture_options(const ArgParser& parser, const vis::RenderMode& mode, vis::Scene& scene) {
+    scene.colormap_texture = parser.has("--colormap-texture");
+    if (mode.uniforms != vis::UniformSet::texture) return;
+    scene.texture = nullptr;  // the built-in checker
+    if (parser.has("--texture")) {
+        const std::string file = parser.get("--texture");
+        if (file == vis::kBuiltinCheckerName) return;
+        std::error_code ignored;  // a missing file is the PNG reader's to report
+        if (std::filesystem::exists(file, ignored)) check_input_file("--texture", file);
+        scene.texture = std::make_shared<const Texture>(vis::read_texture_png(file));
+        return;
+    }
+    const auto mesh_file = parser.positional_value("MESH");
+    if (!mesh_file) return;  // a --shape
+    std::string ext = std::filesystem::path(*mesh_file).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    LoadLimits limits;
+    ShapeLimits shape_limits;
+    mesh_limits_from_arguments(parser, limits, shape_limits);
+    const std::optional<std::string> map = ext == ".obj" ? obj_diffuse_map(*mesh_file, limits) : std::nullopt;
+    if (!map) {
+        throw InputError("mode texture: " + *mesh_file + " names no texture (no material with a map_Kd at its first "
+                         "face); give --texture FILE.png or --texture checker");
+    }
+    try {
+        scene.texture = std::make_shared<const Texture>(vis::read_texture_png(*map));
+    } catch (const InputError& e) {
+        throw InputError("map_Kd of " + *mesh_file + ": " + e.what());
+    }
 }
 
 }  // namespace baryviz::cli

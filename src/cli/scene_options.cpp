@@ -87,6 +87,7 @@ void add_scene_options(ArgParser& p) {
              "on");
     p.option("--isolines", "N", "interpolated data modes: N isolines evenly spaced inside the display range", "0");
     p.flag("--colorbar", "append a legend: the colour map with tick values and the data's histogram");
+    add_texture_options(p);  // --texture, --colormap-texture (mesh_input.hpp)
 }
 
 std::vector<NamedInput> scene_input_files(const ArgParser& p) {
@@ -94,6 +95,7 @@ std::vector<NamedInput> scene_input_files(const ArgParser& p) {
     for (const DataFileFlag& f : kDataFiles) {
         for (const std::string& path : p.get_all(f.flag)) files.push_back({f.flag, path});
     }
+    for (NamedInput& f : texture_input_files(p)) files.push_back(std::move(f));
     return files;
 }
 
@@ -167,6 +169,7 @@ void apply_scene_options(const ArgParser& p, const vis::RenderMode& mode, const 
     scene.antialias = aa == "on";
     scene.isolines = static_cast<int>(p.get_int("--isolines", 0, 1000));
     scene.colorbar = p.has("--colorbar");
+    apply_texture_options(p, mode, scene);  // --texture (or the OBJ's map_Kd), --colormap-texture
 }
 
 }  // namespace baryviz::cli

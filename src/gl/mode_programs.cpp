@@ -84,6 +84,14 @@ void set_area_cells(const Program& p, const vis::Scene& scene, const vis::ModeIn
     p.set("categorical", vis::area_cells_categorical(in.displayed.name));
 }
 
+// TextureVertexShader{vp} + TextureFragmentShader{texture, sampler, phong, overlay, lit}: the
+// texture and its sampler are bound by the renderer (unit 1, gl/texture.hpp).
+void set_texture(const Program& p, const vis::Scene& scene, const vis::ModeInputs& in) {
+    set_lighting(p, scene, in);
+    p.set("lit", scene.lit);
+    p.set("scene_texture", 1);  // texture unit 1
+}
+
 }  // namespace
 
 bool has_glsl(const vis::RenderMode& mode) { return !mode.glsl.vertex.empty() && !mode.glsl.fragment.empty(); }
@@ -99,6 +107,7 @@ void set_mode_uniforms(const Program& p, const vis::RenderMode& mode, const vis:
         case vis::UniformSet::curvature_constant: set_curvature_constant(p, scene, in); break;
         case vis::UniformSet::edge_regions: set_edge_regions(p, scene, in); break;
         case vis::UniformSet::area_cells: set_area_cells(p, scene, in); break;
+        case vis::UniformSet::texture: set_texture(p, scene, in); break;
     }
     p.set("has_per_face", mode.glsl.per_face && !in.per_face.empty());
     p.set("per_face", 0);  // texture unit 0

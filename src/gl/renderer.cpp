@@ -5,7 +5,10 @@
 #include "baryviz/gl/mode_programs.hpp"
 #include "baryviz/gl/offscreen_target.hpp"
 #include "baryviz/util/error.hpp"
+#include "baryviz/vis/colormap_texture.hpp"
 #include "baryviz/vis/mode_inputs.hpp"
+#include "baryviz/vis/texture_mode.hpp"
+#include "baryviz/gl/texture.hpp"
 #include "baryviz/vis/overlay_passes.hpp"
 #include "uniforms.hpp"
 
@@ -35,6 +38,7 @@ struct PreparedScene {
         }
         scene.state.viewport = {0, 0, scene.width, scene.height};
         vis::validate_scene(scene, mode);  // now with the element counts
+        vis::use_colormap_texture(scene);  // --colormap-texture, as vis::render does
     }
 };
 
@@ -77,6 +81,14 @@ struct Renderer::State {
     }
     ~State() {
         for (auto& [key, program] : programs) program.reset();
+        texture_object.reset();
+        texture_sampler.reset();
+        colormap_textures.clear();
+        colormap_sampler.reset();
+        if (texture_array != 0) {
+            glDeleteBuffers(1, &texture_vertex_buffer);
+            glDeleteVertexArrays(1, &texture_array);
+        }
         glDeleteBuffers(1, &line_index_buffer);
         glDeleteVertexArrays(1, &overlay_array);
         glDeleteTextures(1, &per_face_texture);
@@ -141,6 +153,67 @@ struct Renderer::State {
         glBindVertexArray(0);
     }
 
+    // Mode texture (vis/texture_mode.hpp): its own vertex array of one vertex per corner (the same
+    // SurfaceVertex layout, UV in the colour), and the texture with its sampler on unit 1.
+    GLuint texture_array = 0, texture_vertex_buffer = 0;
+    std::unique_ptr<TextureObject> texture_object;
+    const Texture* texture_uploaded = nullptr;  // the Texture texture_object holds
+    std::shared_ptr<const Texture> texture_owner;  // keeps it (and so its address) alive
+    std::unique_ptr<SamplerObject> texture_sampler;
+    // --colormap-texture: the map's 1D texture on unit vis::kColormapTextureUnit, by map.
+    std::map<std::string, std::unique_ptr<TextureObject>> colormap_textures;
+    std::unique_ptr<SamplerObject> colormap_sampler;
+
+    void draw_texture_mode(const vis::Scene& s, const vis::ModeInputs& shared) {
+        vis::ModeInputs in;
+        in.vertices = shared.vertices;
+        vis::texture_mode_buffers(*s.mesh, in, s.state.threads);
+        if (texture_array == 0) {
+            glGenVertexArrays(1, &texture_array);
+            glGenBuffers(1, &texture_vertex_buffer);
+            glBindVertexArray(texture_array);
+            glBindBuffer(GL_ARRAY_BUFFER, texture_vertex_buffer);
+            const GLsizei stride = sizeof(vis::SurfaceVertex);
+            auto attribute = [&](GLuint location, GLint size, std::size_t offset) {
+                glEnableVertexAttribArray(location);
+                glVertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offset));
+            };
+            attribute(0, 3, offsetof(vis::SurfaceVertex, position));
+            attribute(1, 3, offsetof(vis::SurfaceVertex, normal));
+            attribute(2, 1, offsetof(vis::SurfaceVertex, value));
+            attribute(3, 3, offsetof(vis::SurfaceVertex, color));
+        }
+        glBindVertexArray(texture_array);
+        glBindBuffer(GL_ARRAY_BUFFER, texture_vertex_buffer);
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(in.vertices.size() * sizeof(vis::SurfaceVertex)),
+                     in.vertices.data(), GL_STREAM_DRAW);
+        const Texture& tex = vis::scene_texture(s);
+        if (!texture_object || texture_uploaded != &tex) {
+            texture_object = std::make_unique<TextureObject>(tex);
+            texture_uploaded = &tex;
+            texture_owner = s.texture;
+        }
+        if (!texture_sampler) texture_sampler = std::make_unique<SamplerObject>();
+        texture_sampler->set(s.texture_sampler);
+        bind_texture(1, *texture_object, tex, *texture_sampler, s.texture_sampler);
+        glActiveTexture(GL_TEXTURE0);
+        glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(in.vertices.size()));
+        glBindVertexArray(0);
+    }
+
+    void bind_colormap_texture(const Program& p, const vis::ColorMap& map) {
+        if (map.texture() == nullptr) return;
+        auto it = colormap_textures.find(std::string(map.name()));
+        if (it == colormap_textures.end()) {
+            it = colormap_textures.emplace(std::string(map.name()), std::make_unique<TextureObject>(*map.texture())).first;
+        }
+        const SamplerState sampler = vis::colormap_texture_sampler();
+        if (!colormap_sampler) colormap_sampler = std::make_unique<SamplerObject>(sampler);
+        bind_texture(vis::kColormapTextureUnit, *it->second, *map.texture(), *colormap_sampler, sampler);
+        glActiveTexture(GL_TEXTURE0);
+        p.set("color_map_at_texture", vis::kColormapTextureUnit);
+    }
+
     void upload(const vis::ModeInputs& in, bool per_face) {
         glBindVertexArray(vertex_array);
         glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer);
@@ -202,8 +275,11 @@ void Renderer::draw(const vis::Scene& scene, const vis::RenderMode& mode, const 
 
     program.use();
     set_mode_uniforms(program, mode, s, in);
+    state_->bind_colormap_texture(program, *in.coloring.map);  // --colormap-texture
+    const bool texture_mode = mode.uniforms == vis::UniformSet::texture;
+    if (texture_mode) state_->draw_texture_mode(s, in);  // its per-corner buffer and texture
     glBindVertexArray(state_->vertex_array);
-    if (!in.indices.empty()) glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(in.indices.size()), GL_UNSIGNED_INT, nullptr);
+    if (!texture_mode && !in.indices.empty()) glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(in.indices.size()), GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
     state_->draw_overlays(s, plan, in);
     const GLenum error = glGetError();

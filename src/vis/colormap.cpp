@@ -2,6 +2,7 @@
 #include "baryviz/vis/colormap.hpp"
 
 #include <string>
+#include <vector>
 
 #include "baryviz/util/error.hpp"
 
@@ -20,6 +21,11 @@ glm::vec3 ColorMap::at(float t) const {
     if (t != t) return no_data_color;  // NaN
     if (t < 0.0f) t = 0.0f;
     if (t > 1.0f) t = 1.0f;
+    if (texture_ != nullptr) {
+        static const SamplerState sampler = colormap_texture_sampler();
+        const glm::vec4 c = textureLod(sampler, *texture_, glm::vec3(colormap_texture_coord(t, static_cast<int>(table_.size())), 0.0f, 0.0f), 0.0f);
+        return {c.x, c.y, c.z};
+    }
     const int last = static_cast<int>(table_.size()) - 1;  // >= 1
     const float x = t * static_cast<float>(last);
     int i = static_cast<int>(x);  // x >= 0: truncation is floor
@@ -54,6 +60,7 @@ glm::vec3 ColorMap::map(float value, ValueRange range) const { return at(normali
 namespace {
 
 constexpr std::string_view k_names[] = {"thesis", "viridis", "turbo", "coolwarm"};
+constexpr std::string_view k_texture_names[] = {"thesis:texture", "viridis:texture", "turbo:texture", "coolwarm:texture"};
 
 const ColorMap* all_maps() {
     static const ColorMap maps[] = {
@@ -70,7 +77,59 @@ const ColorMap* all_maps() {
     return maps;
 }
 
+// The texture variants of all_maps(), in the same order (colormap.hpp).
+struct TextureMaps {
+    std::vector<Texture> textures;
+    std::vector<ColorMap> maps;
+    TextureMaps() {
+        const ColorMap* plain = all_maps();
+        textures.reserve(std::size(k_names));
+        maps.reserve(std::size(k_names));
+        for (std::size_t i = 0; i < std::size(k_names); ++i) textures.push_back(colormap_table_texture(plain[i].table()));
+        for (std::size_t i = 0; i < std::size(k_names); ++i) {
+            maps.emplace_back(k_texture_names[i], plain[i].citation(), plain[i].normalization(), plain[i].table(),
+                              &textures[i]);
+        }
+    }
+};
+
+const TextureMaps& texture_maps() {
+    static const TextureMaps maps;
+    return maps;
+}
+
 }  // namespace
+
+Texture colormap_table_texture(std::span<const Rgb> table) {
+    if (table.size() < 2) throw InputError("colour-map texture: a table needs at least 2 entries");
+    Texture tex = Texture::make_1d(TextureFormat::rgba32f, static_cast<int>(table.size()), 1);
+    std::vector<glm::vec4> texels;
+    texels.reserve(table.size());
+    for (const Rgb& c : table) texels.emplace_back(c[0], c[1], c[2], 1.0f);
+    tex.set_image(0, 0, static_cast<int>(table.size()), 1, texels);
+    return tex;
+}
+
+SamplerState colormap_texture_sampler() {
+    SamplerState s;
+    s.min_filter = TextureFilter::linear;
+    s.mag_filter = TextureFilter::linear;
+    s.wrap_s = s.wrap_t = s.wrap_r = TextureWrap::clamp_to_edge;
+    return s;
+}
+
+float colormap_texture_coord(float t, int n) {
+    return (t * static_cast<float>(n - 1) + 0.5f) / static_cast<float>(n);
+}
+
+const ColorMap& colormap_texture_variant(const ColorMap& map) {
+    if (map.texture() != nullptr) return map;
+    const ColorMap* plain = all_maps();
+    for (std::size_t i = 0; i < std::size(k_names); ++i) {
+        if (&plain[i] == &map || plain[i].name() == map.name()) return texture_maps().maps[i];
+    }
+    throw InputError("colour-map texture: \"" + std::string(map.name()) + "\" is not a registered colour map");
+}
 
 std::span<const std::string_view> colormap_names() { return k_names; }
 
@@ -78,6 +137,7 @@ const ColorMap& colormap_by_name(std::string_view name) {
     const ColorMap* maps = all_maps();
     for (std::size_t i = 0; i < std::size(k_names); ++i) {
         if (maps[i].name() == name) return maps[i];
+        if (k_texture_names[i] == name) return texture_maps().maps[i];
     }
     std::string valid;
     for (std::string_view n : k_names) {

@@ -26,6 +26,17 @@ std::string glsl_colormap_function(const ColorMap& map, std::string_view functio
     const std::string table = name + "_table";
     std::string out;
     out += "// colour map \"" + std::string(map.name()) + "\": " + std::string(map.citation()) + "\n";
+    if (map.texture() != nullptr) {
+        // The table as a 1D RGBA32F texture, LINEAR, CLAMP_TO_EDGE (colormap.hpp): texel centre i
+        // at s = (i + 0.5) / n.
+        const std::string sampler = name + "_texture";
+        out += "uniform sampler1D " + sampler + ";  // texture unit " + std::to_string(kColormapTextureUnit) + "\n";
+        out += "vec3 " + name + "(float t) {\n";
+        out += "    float s = (clamp(t, 0.0, 1.0) * " + std::to_string(n - 1) + ".0 + 0.5) / " + std::to_string(n) + ".0;\n";
+        out += "    return textureLod(" + sampler + ", s, 0.0).rgb;\n";
+        out += "}\n";
+        return out;
+    }
     out += "const vec3 " + table + "[" + std::to_string(n) + "] = vec3[](\n";
     for (std::size_t i = 0; i < n; ++i) {
         const Rgb& c = map.table()[i];

@@ -5,9 +5,11 @@
 #include "baryviz/util/error.hpp"
 #include "baryviz/vis/average_to_vertices.hpp"
 #include "baryviz/vis/colorbar.hpp"
+#include "baryviz/vis/colormap_texture.hpp"
 #include "baryviz/vis/overlay_passes.hpp"
 #include "baryviz/vis/scene.hpp"
 #include "baryviz/vis/shaders/debug.hpp"
+#include "baryviz/vis/texture_mode.hpp"
 
 #include <algorithm>
 #include <utility>
@@ -224,6 +226,18 @@ const RenderMode kModes[] = {
      .uniforms = UniformSet::area_cells,
      .gpu_tolerance = {.threshold = 2, .outliers_per_100px = 24.0,
                        .reason = "ties on right triangles and borders through pixel centres (worst seen 11.8: cube, hard)"}},
+    {.name = "texture",
+     .summary = "Phong lighting with the diffuse colour from a 2D texture at the corner UVs (--texture, map_Kd, or a checker)",
+     .citation = "thesis 1.3 (Phong lighting model); GL 4.6 8.14, GLSL 4.60 8.9 (texture())",
+     .draw = modes::draw_texture,
+     .functors = "TextureVertexShader / built-in barycentrics / TextureFragmentShader",
+     .glsl = {"texture.vert.glsl", kPassThrough, "texture.frag.glsl", "TextureVaryings", "texture.glsl"},
+     .uniforms = UniformSet::texture,
+     // llvmpipe filters RGBA8 in 8 bits and takes the LOD from its own derivatives: unlit, the
+     // checker's edges differ by up to 4 levels (3-4: up to 120 px at 128^2, cylinder); beyond 4 at
+     // most 15 px at 128^2 (icosphere unlit, 5.9 per 100 px), 7 at the uvsphere's lit pole.
+     .gpu_tolerance = {.threshold = 4, .outliers_per_100px = 12.0,
+                       .reason = "8-bit RGBA8 filtering and llvmpipe's LOD at mip blends (worst seen 5.9 per 100 px beyond 4)"}},
 };
 
 // The scene with its geometry built when the caller did not provide it.
@@ -238,6 +252,7 @@ void prepare(PreparedScene& p, const Scene& scene) {
         p.scene.geometry = &*p.owned;
     }
     p.scene.state.viewport = {0, 0, scene.width, scene.height};
+    use_colormap_texture(p.scene);  // --colormap-texture: the map's texture variant (colormap.hpp)
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "baryviz/util/error.hpp"
 #include "baryviz/vis/overlay_passes.hpp"
 #include "baryviz/vis/scene.hpp"
+#include "baryviz/vis/texture_mode.hpp"
 
 #include <string>
 
@@ -73,6 +74,18 @@ void validate_scene(const Scene& scene, const RenderMode& mode) {
     if (scene.blend && mode.name == "phong" && !scene.wireframe_lines && !scene.points) {
         throw InputError("--blend: mode phong is the lit surface it would blend over; blend another mode, or "
                          "--wireframe-style lines or --points over it");
+    }
+    // Mode texture (texture_mode.hpp): UVs on every corner, a 2-D texture, a valid sampler.
+    if (mode.uniforms == UniformSet::texture) {
+        if (scene.mesh->corner_uvs.size() != 3 * scene.mesh->triangles.size()) {
+            throw InputError("mode texture needs texture coordinates on every corner; " +
+                             (scene.mesh->source.empty() ? std::string("the mesh") : scene.mesh->source) +
+                             " has none (an OBJ file needs vt indices on every face corner; every built-in shape has them)");
+        }
+        if (scene.texture && scene.texture->target() != TextureTarget::tex_2d) {
+            throw InputError("mode texture: the scene's texture must be a 2-D texture");
+        }
+        validate_sampler(scene.texture_sampler, scene.texture ? *scene.texture : builtin_checker_texture());
     }
     if (!is_supported_sample_count(scene.samples)) {
         throw InputError("--samples: expected 1, 2, 4, 8 or 16, got " + std::to_string(scene.samples));

@@ -62,6 +62,8 @@
 
 #include <glm/glm.hpp>
 
+#include "baryviz/texture/sampler.hpp"
+#include "baryviz/texture/texture.hpp"
 #include "baryviz/vis/value_range.hpp"
 
 namespace baryviz::vis {
@@ -87,6 +89,11 @@ public:
     ColorMap(std::string_view name, std::string_view citation, Normalization normalization,
              std::span<const Rgb> table)
         : name_(name), citation_(citation), normalization_(normalization), table_(table) {}
+    // A map whose at() samples `texture` (colormap_table_texture of `table`; the caller keeps it
+    // alive) instead of reading the table: see "The colour map as a 1D texture" below.
+    ColorMap(std::string_view name, std::string_view citation, Normalization normalization,
+             std::span<const Rgb> table, const Texture* texture)
+        : name_(name), citation_(citation), normalization_(normalization), table_(table), texture_(texture) {}
 
     std::string_view name() const { return name_; }
     // One line: who designed it and where the table comes from.
@@ -96,6 +103,9 @@ public:
     // these with GL_LINEAR at coordinate (t*(size-1) + 0.5)/size reproduces `at(t)` up to the
     // GPU's filtering precision.
     std::span<const Rgb> table() const { return table_; }
+
+    // The 1D texture at() samples, or null for the table lookup.
+    const Texture* texture() const { return texture_; }
 
     // The colour at t (clamped to [0,1]); NaN -> no_data_color.
     glm::vec3 at(float t) const;
@@ -109,9 +119,11 @@ private:
     std::string_view citation_;
     Normalization normalization_;
     std::span<const Rgb> table_;
+    const Texture* texture_ = nullptr;
 };
 
-// The map of that name. Throws baryviz::InputError, listing the valid names, on any other.
+// The map of that name, or its texture variant for "NAME:texture" (below). Throws
+// baryviz::InputError, listing the valid names, on any other.
 const ColorMap& colormap_by_name(std::string_view name);
 
 // All names, in the order of the table at the top of this file ("thesis" first).
@@ -119,8 +131,49 @@ std::span<const std::string_view> colormap_names();
 
 // A GLSL (version 330) function `vec3 <function_name>(float t)` that performs the same lookup
 // with the table inlined as a const array (t clamped; NaN is the caller's business in GLSL,
-// where it cannot be tested portably). For the OpenGL backend.
+// where it cannot be tested portably). For the OpenGL backend. For a texture variant: a
+// `uniform sampler1D <function_name>_texture` (on kColormapTextureUnit) and the lookup above.
 std::string glsl_colormap_function(const ColorMap& map, std::string_view function_name);
+
+// --- The colour map as a 1D texture (`--colormap-texture`, Scene::colormap_texture) ----------
+// The GL backend can hold a map's table as a 1D texture and let the texture unit interpolate;
+// these functions make the reference do the same, through the reference sampler
+// (texture/sampler.hpp), so that both backends can be compared on that route too.
+//   The texture: TEXTURE_1D, RGBA32F, n = table size texels, one level; texel i = (entry i, 1).
+//     RGBA32F and not RGBA8: the published entries are floats (viridis's 0.267004, ...) that
+//     8 bits would round by up to 1/510 before any filtering, and a GPU filters RGBA8 in 8-bit
+//     fixed point (README, "Textures on llvmpipe"); in float the texture route differs from the
+//     table route only by the filter's arithmetic.
+//   The sampler: LINEAR / LINEAR, CLAMP_TO_EDGE (GL 4.6 §8.14.2 -- one level, so λ does not matter).
+//   The lookup for t (NaN -> no_data_color; t clamped to [0, 1]):
+//     s = (t · (n − 1) + 0.5) / n  -- texel centre i is at s = (i + 0.5) / n, so t = i / (n − 1)
+//     lands on texel i; then textureLod(sampler1D, s, 0).rgb: u = s · n, u' = u − 0.5,
+//     i0 = ⌊u'⌋, α = u' − i0, τ = (1 − α) · τ_i0 + α · τ_i0+1 (§8.14.2, the sampler's order).
+//   Against the table route (at() above): the same interpolation up to the roundings of s and
+//   u (a few ulps of float at n); tests/vis/test_colormap_texture.cpp bounds it with the lookup
+//   verifier (texture/lookup_verifier.hpp) and checks the entries.
+// Which modes: every lookup goes through ColorMap::at (DataUniforms::color_of per fragment, the
+// vertex stage's lookups of the colour route and curvature-constant, the colour bar), so every
+// data mode uses the texture when the scene's map is a texture variant; the GLSL twin is the
+// color_map_at() glsl_colormap_function emits for such a map (a sampler1D on texture unit
+// kColormapTextureUnit).
+//
+// Limits: the variant's at() is not bit-identical to the table's (see above); a map built by
+// hand with a texture must be given colormap_table_texture of its own table.
+
+// The texture unit the GL backend binds the colour-map texture to (0: per-face data, 1: mode
+// texture's image).
+inline constexpr int kColormapTextureUnit = 2;
+// The suffix of a texture variant's name: "viridis:texture".
+inline constexpr std::string_view kColormapTextureSuffix = ":texture";
+
+Texture colormap_table_texture(std::span<const Rgb> table);
+SamplerState colormap_texture_sampler();
+// s for t in [0, 1] (above), in float.
+float colormap_texture_coord(float t, int n);
+// The texture variant of a registry map (the same map when it is one already): name + ":texture",
+// the same citation, normalization and table, at() by the texture. Built once, thread-safe.
+const ColorMap& colormap_texture_variant(const ColorMap& map);
 
 // The raw published tables (prefer colormap_by_name(...).table()).
 namespace tables {

@@ -17,6 +17,7 @@
 //   edge-linear          edge data as the Crouzeix–Raviart interpolant Σ f_e·(1 − 2λ_opposite(e))
 //   face-flat            face data constant per triangle
 //   area-cells           §3.3.1, figs 12-13   each vertex's averaging cell (barycentric, Voronoi, mixed)
+//   texture              Phong (§1.3) with ρ_d modulated by a 2D texture at the corner UVs (texture_mode.hpp)
 // Each has its shaders in include/baryviz/vis/shaders/<mode>.hpp and its draw function in
 // src/vis/mode_<mode>.cpp.
 #include "baryviz/image/image.hpp"
@@ -24,6 +25,8 @@
 #include "baryviz/mesh/mesh.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/pipeline/render_state.hpp"
+#include "baryviz/texture/sampler.hpp"
+#include "baryviz/texture/texture.hpp"
 #include "baryviz/vis/camera.hpp"
 #include "baryviz/vis/colormap.hpp"
 #include "baryviz/vis/element_data.hpp"
@@ -32,6 +35,7 @@
 #include "baryviz/vis/value_range.hpp"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -101,6 +105,17 @@ struct Scene {
     bool antialias = true;         // region modes: blend colours across region borders over a pixel
     int isolines = 0;              // interpolated modes: N isolines inside the display range
     bool colorbar = false;         // render_image(): append a legend with ticks and a histogram
+
+    // --- Textures (vis/texture_mode.hpp) --------------------------------------------------------
+    // Mode texture: the 2D texture sampled at the corner UVs (`--texture FILE`, or the OBJ
+    // material's map_Kd), mip chain included; null: the built-in checker. Shared, since a Scene
+    // is copied for every frame.
+    std::shared_ptr<const Texture> texture;
+    // Its sampler: GL's texture() with LINEAR_MIPMAP_LINEAR / LINEAR and REPEAT by default.
+    SamplerState texture_sampler{.min_filter = TextureFilter::linear_mipmap_linear};
+    // The data modes' colour-map lookup samples a 1D RGBA32F texture of the map's table
+    // (`--colormap-texture`, colormap.hpp: colormap_texture_variant) instead of reading the table.
+    bool colormap_texture = false;
 };
 
 // The camera a scene implies.
@@ -138,6 +153,7 @@ enum class UniformSet : std::uint8_t {
     curvature_constant,  // region + range + corner data
     edge_regions,        // region + halfedge data
     area_cells,          // RegionVertexShader + AreaCellsGeometryShader + AreaCellsFragmentShader{data, area, categorical}
+    texture,             // TextureVertexShader{vp} + TextureFragmentShader{texture, sampler, phong, overlay, lit}
 };
 
 // Everything about a mode in one place: what it draws and with which data (the reference),
