@@ -9,6 +9,7 @@
 #include "gl_backend.hpp"
 #include "mesh_input.hpp"
 #include "scene_options.hpp"
+#include "view_data.hpp"
 
 #include "baryviz/util/error.hpp"
 
@@ -169,17 +170,6 @@ private:
                                                              : orbit_.camera(mesh_, scene_.width, scene_.height);
     }
 
-    // The quantities the current mode can show: its default first, then the others it accepts.
-    std::vector<std::string> quantities() const {
-        std::vector<std::string> names;
-        if (mode().data == vis::DataUse::none) return names;
-        if (!mode().default_data.empty()) names.emplace_back(mode().default_data);
-        for (const vis::BuiltinQuantity& q : vis::builtin_quantities()) {
-            if ((mode().elements & vis::element_bit(q.element)) && q.name != mode().default_data) names.emplace_back(q.name);
-        }
-        return names;
-    }
-
     // The data, colour map and overlays: the command line's, then the keys' choices on top.
     void scene_from_options() {
         const bool wireframe = scene_.wireframe, borders = scene_.borders, antialias = scene_.antialias, lit = scene_.lit;
@@ -188,13 +178,10 @@ private:
         scene_ = base_;
         apply_scene_options(args_, mode(), geometry_, scene_);
         if (mode().data == vis::DataUse::none) scene_.data.reset();
-        const std::vector<std::string> names = quantities();
-        if (!first && !names.empty()) {
+        if (!first && !view_quantities(mode()).empty()) {
             // The quantity the keys chose, with the command line's --boundary and --area as
-            // apply_scene_options (which checked both) gives them to the first one.
-            const vis::BoundaryPolicy boundary =
-                args_.get("--boundary") == "show" ? vis::BoundaryPolicy::show : vis::BoundaryPolicy::no_data;
-            scene_.data = vis::builtin_data(geometry_, names[data_ % names.size()], boundary, scene_.area);
+            // apply_scene_options (which checked both) gives them to the first one (view_data.hpp).
+            scene_.data = view_quantity_data(geometry_, mode(), data_, view_data_options(args_.get("--boundary"), scene_.area));
         }
         if (!first) {
             scene_.wireframe = wireframe;

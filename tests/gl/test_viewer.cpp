@@ -4,12 +4,14 @@
 #include "gl_test_support.hpp"
 
 #include "cli/cli_run.hpp"
+#include "../../src/cli/view_data.hpp"
 
 #include "baryviz/gl/orbit_camera.hpp"
 #include "baryviz/image/png.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/vis/view_pose.hpp"
 
+#include <cmath>
 #include <cstdlib>
 
 using namespace baryviz;
@@ -20,6 +22,52 @@ namespace {
 bool have_xvfb_run() { return std::system("command -v xvfb-run > /dev/null 2>&1") == 0; }
 
 }  // namespace
+
+TEST_CASE("view's D key: the quantity it picks keeps --area and --boundary (view_data.hpp, the code the key runs)") {
+    // An open saddle: boundary vertices, and triangles of unequal size, so A_Barycentric != A_Mixed.
+    const Mesh mesh = make_shape("saddle");
+    const vis::MeshGeometry geometry = vis::build_mesh_geometry(mesh);
+    const vis::RenderMode& mode = vis::render_mode_by_name("curvature-gouraud");
+    const std::vector<std::string> names = cli::view_quantities(mode);
+    REQUIRE(names.size() >= 2);
+    CHECK(names.front() == mode.default_data);
+    std::size_t mean = names.size();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (names[i] == "mean") mean = i;
+    }
+    REQUIRE(mean < names.size());
+    // What `view --area barycentric --boundary show` passes on; the press count wraps around.
+    const cli::ViewDataOptions options = cli::view_data_options("show", VertexAreaType::barycentric);
+    const vis::ElementData wanted = vis::builtin_data(geometry, "mean", vis::BoundaryPolicy::show, VertexAreaType::barycentric);
+    const vis::ElementData defaults = vis::builtin_data(geometry, "mean");
+    const vis::ElementData mixed_shown = vis::builtin_data(geometry, "mean", vis::BoundaryPolicy::show, VertexAreaType::mixed);
+    auto same = [](float a, float b) { return (std::isnan(a) && std::isnan(b)) || a == b; };
+    for (std::size_t presses : {mean, mean + names.size()}) {
+        CAPTURE(presses);
+        const vis::ElementData got = cli::view_quantity_data(geometry, mode, presses, options);
+        CHECK(got.name == "mean");
+        REQUIRE(got.values.size() == wanted.values.size());
+        int unequal = 0, unlike_defaults = 0, unlike_mixed = 0;
+        for (std::size_t v = 0; v < got.values.size(); ++v) {
+            unequal += same(got.values[v], wanted.values[v]) ? 0 : 1;
+            unlike_defaults += same(got.values[v], defaults.values[v]) ? 0 : 1;
+            unlike_mixed += same(got.values[v], mixed_shown.values[v]) ? 0 : 1;
+        }
+        CHECK(unequal == 0);
+        // The mesh tells the options apart: the defaults (no data on the boundary, A_Mixed) and
+        // the mixed area alone both give other values.
+        CHECK(unlike_defaults > 0);
+        CHECK(unlike_mixed > 0);
+    }
+    // --boundary no-data with the default area is the plain builtin_data.
+    const vis::ElementData plain = cli::view_quantity_data(geometry, mode, mean, cli::view_data_options("no-data", VertexAreaType::mixed));
+    REQUIRE(plain.values.size() == defaults.values.size());
+    int plain_unequal = 0;
+    for (std::size_t v = 0; v < plain.values.size(); ++v) plain_unequal += same(plain.values[v], defaults.values[v]) ? 0 : 1;
+    CHECK(plain_unequal == 0);
+    // A mode without data offers none.
+    CHECK(cli::view_quantities(vis::render_mode_by_name("phong")).empty());
+}
 
 TEST_CASE("the orbit camera at rest is the automatic camera, and moved it changes the view") {
     const Mesh mesh = make_shape("torus");
@@ -75,6 +123,8 @@ TEST_CASE("baryviz view under Xvfb: the screenshot is the reference's image of t
         bool wireframe;
         const char* data;      // "" = the mode's default
         const char* colormap;  // "" = automatic
+        const char* area = "";  // --area of the reference's data ("" = mixed)
+        bool boundary_show = false;  // --boundary show
     };
     const Case cases[] = {
         {"--shape icosphere --mode phong --size 128x128 --frames 3", "phong", false, "", ""},
@@ -84,6 +134,10 @@ TEST_CASE("baryviz view under Xvfb: the screenshot is the reference's image of t
         // the next quantity (gaussian -> mean) and the next colour map (automatic -> thesis)
         {"--shape torus --view tilted --mode curvature-gouraud --size 150x150 --keys dc", "curvature-gouraud", false, "mean",
          "thesis"},
+        // D keeps --area and --boundary (view_data.hpp): the next quantity (mean) over A_Barycentric,
+        // boundary vertices painted; before the fix it was over A_Mixed with grey boundary vertices.
+        {"--shape saddle --mode curvature-gouraud --size 128x128 --area barycentric --boundary show --keys d",
+         "curvature-gouraud", false, "mean", "", "barycentric", true},
     };
     int k = 0;
     for (const Case& c : cases) {
@@ -117,8 +171,10 @@ TEST_CASE("baryviz view under Xvfb: the screenshot is the reference's image of t
         s.width = screenshot.width;
         s.height = screenshot.height;
         s.wireframe = c.wireframe;
-        if (!mode.default_data.empty()) s.data = vis::builtin_data(geometry, mode.default_data);
-        if (*c.data) s.data = vis::builtin_data(geometry, c.data);
+        const vis::BoundaryPolicy boundary = c.boundary_show ? vis::BoundaryPolicy::show : vis::BoundaryPolicy::no_data;
+        if (*c.area) s.area = parse_vertex_area_type(c.area);
+        if (!mode.default_data.empty()) s.data = vis::builtin_data(geometry, mode.default_data, boundary, s.area);
+        if (*c.data) s.data = vis::builtin_data(geometry, c.data, boundary, s.area);
         s.colormap = c.colormap;
         const gl::Verdict v = gl::judge(vis::render_image(s, mode), screenshot, gl::default_tolerance(c.mode));
         CAPTURE(v.comparison.unexplained_pixels);
