@@ -24,7 +24,8 @@
 //     rounded); srgb8_alpha8's R, G, B within 1.25e-3 (gallivm decodes sRGB with a cubic
 //     polynomial, lp_bld_format_srgb.c; measured max 1.1945e-3). NEAREST at texel centres: the same.
 //   * every filtered result inside lookup_bounds at llvmpipe_precision() below, with cube maps
-//     verified as CLAMP_TO_EDGE: llvmpipe samples a (non-seamless) cube map so whatever the wraps.
+//     verified as CLAMP_TO_EDGE (the sampler's CubeWrap::clamp_to_edge): llvmpipe samples a
+//     (non-seamless) cube map so whatever the wraps.
 // The test also searches the tightest precision that accepts every result per format and filter
 // pair and MESSAGEs it with the distance to the reference (the README table).
 #include "gl_test_support.hpp"
@@ -704,12 +705,9 @@ TEST_CASE("gl texture: filtered lookups on llvmpipe are inside the lookup verifi
                         if (l.exact) {
                             ++exact;
                             // llvmpipe samples cube maps as CLAMP_TO_EDGE (below): a centre beyond the face reads its edge.
-                            glm::vec4 expected = r.ref;
-                            if (kTargets[ti] == TextureTarget::cube_map) {
-                                SamplerState edge = s;
-                                edge.wrap_s = edge.wrap_t = TextureWrap::clamp_to_edge;
-                                expected = sample_with_lod(edge, tex, r.coord, r.lambda_base, r.bias);
-                            }
+                            SamplerState as_llvmpipe = s;
+                            as_llvmpipe.cube_wrap = CubeWrap::clamp_to_edge;  // other targets ignore it
+                            const glm::vec4 expected = sample_with_lod(as_llvmpipe, tex, r.coord, r.lambda_base, r.bias);
                             if (!same_bits(r.gpu, expected)) ++exact_not_bits;
                             if (!decoded_alike(kFormats[fi], r.gpu, expected)) {
                                 ++exact_wrong;
@@ -740,10 +738,11 @@ TEST_CASE("gl texture: filtered lookups on llvmpipe are inside the lookup verifi
     // CLAMP_TO_EDGE, whatever they are (measured: every float-format cube lookup outside the bounds
     // with the sampler's REPEAT, MIRRORED_REPEAT or CLAMP_TO_BORDER is inside with CLAMP_TO_EDGE);
     // GL 4.6 §8.13 applies the sampler's wraps to the face's (s, t). The verifier is asked about
-    // what llvmpipe does, and the cube lookups that depend on it are counted.
+    // what llvmpipe does (SamplerState::cube_wrap = CubeWrap::clamp_to_edge, sampler.hpp), and the
+    // cube lookups that depend on it are counted.
     auto sampler_of = [&](const Result& r, bool as_llvmpipe) {
         SamplerState s = samplers[static_cast<std::size_t>(r.format)][static_cast<std::size_t>(r.filter * 4 + r.wrap)];
-        if (as_llvmpipe && kTargets[r.target] == TextureTarget::cube_map) s.wrap_s = s.wrap_t = TextureWrap::clamp_to_edge;
+        if (as_llvmpipe) s.cube_wrap = CubeWrap::clamp_to_edge;  // only cube maps read it
         return s;
     };
     auto accepts = [&](const Result& r, const LookupPrecision& p, bool as_llvmpipe = true) {
