@@ -1,4 +1,4 @@
-// `baryviz report -o DIR [--size N] [--threads N]`: the thesis's companion. DIR/index.html walks
+// `baryviz report -o DIR [--size N] [--threads N] [--pdf]`: the thesis's companion. DIR/index.html walks
 // the thesis section by section -- the formula, what the listing does, the functor and GLSL files
 // that implement it (read from the mode table, src/vis/render.cpp), the figure the reference
 // pipeline renders now (DIR/fig/*.png, each captioned with the `baryviz render` command that makes
@@ -9,7 +9,16 @@
 // script marks <body data-images-loaded="N"> once all N images have loaded with a natural width
 // (tests/cli/test_report.cpp reads it back through headless Chromium). Everything printed is
 // deterministic (report.hpp): two runs write the same bytes, whatever --threads.
+//
+// --pdf also prints the page to DIR/report.pdf with Debian's headless Chromium (browser.hpp:
+// /usr/bin/chromium or $BARYVIZ_CHROMIUM; killed after kPdfTimeoutSeconds; written atomically).
+// The page's print style (@media print in kStyle) fits A4, starts every section on a new page
+// and keeps figures, table rows, formulas and corrections whole. Without an executable Chromium
+// --pdf fails at once, in one line, before anything is written (the figures take minutes to
+// render; a run that cannot finish what was asked does not start). The PDF is not byte-reproducible
+// (Chromium dates it); the HTML, figures and plots are.
 #include "args.hpp"
+#include "browser.hpp"
 #include "commands.hpp"
 #include "gallery_figures.hpp"
 #include "render_command.hpp"
@@ -388,7 +397,17 @@ const char* kStyle =
     "code{font-size:12px;color:#444}figcaption code{font-size:10px;color:#666;overflow-wrap:anywhere}\n"
     "table{border-collapse:collapse;font-size:13px;margin:8px 0;background:#fff}"
     "td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}th{background:#eee}td:first-child,th:first-child{text-align:left}\n"
-    "nav ol{columns:2;font-size:14px}\n";
+    "nav ol{columns:2;font-size:14px}\n"
+    // Print (and --pdf): A4 with 12 mm margins (186 mm = about 700 CSS px of text width), every
+    // section from a new page, nothing that reads as a unit split across pages; two figures a
+    // row (shrunk to fit), the convergence plots (SVG) one a row at full width.
+    "@page{size:A4;margin:12mm}\n"
+    "@media print{body{margin:0;max-width:none;padding:0;background:#fff;font-size:11pt}"
+    "section.technique,section.appendix{break-before:page}"
+    "h2{margin-top:0;break-after:avoid}"
+    "figure,table,tr,.formula,.correction,.impl{break-inside:avoid}"
+    ".row{gap:8px}figure{max-width:48%}figure:has(img[src$=\".svg\"]){max-width:100%}figcaption{max-width:none}"
+    "nav ol{columns:2}a{color:inherit;text-decoration:none}}\n";
 
 // Marks <body data-images-loaded="N"> once every one of the N images has loaded with a natural
 // width, "broken: SRC" naming the first that has not.
@@ -405,20 +424,32 @@ const char* kScript =
 
 }  // namespace
 
+// How long Chromium may take to print the page (it takes a few seconds).
+constexpr int kPdfTimeoutSeconds = 120;
+
 int run_report(int argc, char** argv) {
-    ArgParser p("report", "-o DIR [--size N] [--threads N]",
+    ArgParser p("report", "-o DIR [--size N] [--threads N] [--pdf]",
                 "Writes DIR/index.html, the thesis's companion: each section's formula, listing, implementing "
                 "functor and GLSL files, a figure rendered now, the thesis's corrections and known answers measured "
                 "now, with convergence plots (DIR/*.svg). Works offline; deterministic.");
     p.option("-o", "DIR", "output folder (created if needed)");
     p.option("--size", "N", "figure side in pixels", "256");
     p.option("--threads", "N", "worker threads, 0 = all cores (nothing written depends on it)", "0");
+    p.flag("--pdf", "also print the page to DIR/report.pdf (A4) with headless Chromium: /usr/bin/chromium "
+                    "(Debian: apt-get install chromium) or the binary $BARYVIZ_CHROMIUM names");
     if (!p.parse(argc, argv)) return 0;
     if (!p.has("-o")) throw InputError("-o: required (the output folder)");
     const std::string out = p.get("-o");
     const int size = static_cast<int>(p.get_int("--size", 16, 4096));
     const int threads = static_cast<int>(p.get_int("--threads", 0, 1024));
     if (out.empty()) throw InputError("-o: empty folder name");
+    const bool pdf = p.has("--pdf");
+    const std::string chromium = chromium_path();
+    if (pdf && !is_executable_file(chromium)) {
+        throw InputError("report: --pdf needs Debian's chromium (apt-get install chromium) at " + std::string(kDefaultChromium) +
+                         ", or BARYVIZ_CHROMIUM naming a Chromium binary; " + quoted_text(chromium) +
+                         " is not an executable file (nothing written)");
+    }
     std::error_code error;
     if (fs::exists(out, error) && !fs::is_directory(out, error)) {
         throw InputError("-o: cannot create folder " + quoted_text(out) + ": a file of that name exists");
@@ -439,6 +470,7 @@ int run_report(int argc, char** argv) {
     for (const char* name : {"index.html", "convergence-sphere.svg", "convergence-torus.svg"}) {
         check_output_file("-o", (dir / name).string());
     }
+    if (pdf) check_output_file("-o", (dir / "report.pdf").string());
 
     std::ostringstream html;
     html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -540,6 +572,12 @@ int run_report(int argc, char** argv) {
     const std::string index = (dir / "index.html").string();
     write_file_atomically(index, html.str());
     std::printf("wrote %s\n", index.c_str());
+    if (pdf) {
+        const std::string file = (dir / "report.pdf").string();
+        std::fflush(stdout);
+        print_to_pdf(chromium, index, file, kPdfTimeoutSeconds);
+        std::printf("wrote %s\n", file.c_str());
+    }
     return 0;
 }
 

@@ -1,8 +1,11 @@
 // `baryviz report`: the thesis companion. Every file the page references exists and decodes, each
 // technique names implementing files that exist in this source tree, the known answers it prints
 // hold, the output is the same bytes for every thread count, bad flags fail in one line, and --
-// where Debian's Chromium is installed -- a real browser loads every image.
+// where Debian's Chromium is installed -- a real browser loads every image and --pdf prints a PDF
+// with a page or more per section; with no Chromium, --pdf fails in one line and writes nothing.
 #include "cli_run.hpp"
+
+#include "../../src/cli/browser.hpp"
 
 #include "baryviz/image/png.hpp"
 
@@ -228,8 +231,9 @@ TEST_CASE("report: bad flags and an output that is a file fail with exit 2 and o
 }
 
 TEST_CASE("report: headless Chromium loads every image of the page") {
-    if (!fs::exists("/usr/bin/chromium")) {
-        MESSAGE("skipped: /usr/bin/chromium is not installed (Debian: apt-get install -y chromium)");
+    const std::string chromium = baryviz::cli::chromium_path();  // the one report --pdf uses
+    if (!baryviz::cli::is_executable_file(chromium)) {
+        MESSAGE("skipped: " << chromium << " is not installed (Debian: apt-get install -y chromium)");
         return;
     }
     const std::string dir = report_dir();
@@ -238,11 +242,118 @@ TEST_CASE("report: headless Chromium loads every image of the page") {
     REQUIRE(images >= 27);
     const ScratchDir profile("report-chromium");
     const Run run = run_shell(
-        "timeout 60 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+        "timeout 60 " + quote(chromium) + " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
         "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" +
         quote(profile.path().string()) + " --dump-dom " +
         quote("file://" + fs::absolute(dir + "/index.html").string()));
     REQUIRE_MESSAGE(run.status == 0, run.output);
     // The page's own script sets the mark once every image has loaded with naturalWidth > 0.
     CHECK_MESSAGE(contains(run.output, "data-images-loaded=\"" + std::to_string(images) + "\""), run.output.substr(0, 2000));
+}
+
+namespace {
+
+// "/Type /Page" objects (a page each), not "/Type /Pages" (the page tree's nodes).
+int pdf_page_count(const std::string& pdf) {
+    int pages = 0;
+    for (const std::string key : {"/Type /Page", "/Type/Page"}) {
+        for (std::size_t at = pdf.find(key); at != std::string::npos; at = pdf.find(key, at + 1)) {
+            const std::size_t next = at + key.size();
+            if (next < pdf.size() && pdf[next] != 's') ++pages;
+        }
+    }
+    return pages;
+}
+
+int count_of(const std::string& text, const std::string& part) {
+    int n = 0;
+    for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+    return n;
+}
+
+// No temporary file of an atomic write (name.tmp.PID.N) left anywhere under `dir`.
+bool no_temporaries(const std::string& dir) {
+    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+        if (contains(entry.path().filename().string(), ".tmp.")) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+TEST_CASE("report --pdf: a PDF with a page or more per section, the HTML unchanged") {
+    const std::string chromium = baryviz::cli::chromium_path();
+    if (!baryviz::cli::is_executable_file(chromium)) {
+        MESSAGE("skipped: " << chromium << " is not installed (Debian: apt-get install -y chromium)");
+        return;
+    }
+    const ScratchDir dir("report-pdf");
+    const Run run = run_baryviz("report -o " + quote(dir.file("r")) + " --size 64 --threads 1 --pdf");
+    REQUIRE_MESSAGE(run.status == 0, run.output);
+    CHECK(contains(run.output, "report.pdf"));
+    const std::string pdf = read_bytes(dir.file("r/report.pdf"));
+    CHECK(pdf.rfind("%PDF-", 0) == 0);
+    CHECK(contains(pdf.substr(pdf.size() > 64 ? pdf.size() - 64 : 0), "%%EOF"));  // complete, not cut off
+    const std::string html = read_bytes(dir.file("r/index.html"));
+    const int sections = count_of(html, "<section ");
+    CHECK(sections >= 16);  // 14 techniques and 2 appendices
+    const int pages = pdf_page_count(pdf);
+    CAPTURE(pages);
+    CHECK(pages >= sections);  // @media print starts each section on a new page
+    // A4 (595.28 x 841.89 pt, @page size; Chromium writes 594.96 x 841.92), not its default US
+    // Letter (612 x 792): every page's media box.
+    const std::string box = "/MediaBox [0 0 ";
+    int a4 = 0, boxes = 0;
+    for (std::size_t at = pdf.find(box); at != std::string::npos; at = pdf.find(box, at + 1)) {
+        ++boxes;
+        std::size_t used = 0;
+        const double width = std::stod(pdf.substr(at + box.size(), 20), &used);
+        const double height = std::stod(pdf.substr(at + box.size() + used, 20));
+        a4 += std::abs(width - 595.28) < 1.0 && std::abs(height - 841.89) < 1.0 ? 1 : 0;
+    }
+    CHECK(boxes >= pages);
+    CHECK(a4 == boxes);
+    // --pdf adds a file; the page is the same bytes as without it.
+    CHECK(html == read_bytes(report_dir() + "/index.html"));
+    CHECK(no_temporaries(dir.file("r")));
+}
+
+TEST_CASE("report --pdf without Chromium fails in one line and writes nothing; a failed print leaves no report.pdf") {
+    const ScratchDir dir("report-pdf-missing");
+    const std::string cli = "'" + std::string(BARYVIZ_CLI_PATH) + "'";
+    // No such binary: refused before any work.
+    const Run missing = run_shell("BARYVIZ_CHROMIUM=" + quote(dir.file("no-such-chromium")) + " " + cli + " report -o " +
+                                  quote(dir.file("r")) + " --size 16 --threads 1 --pdf");
+    CHECK(missing.status == 2);
+    CHECK(line_count(missing.output) == 1);
+    CHECK(contains(missing.output, "--pdf needs Debian's chromium (apt-get install chromium)"));
+    CHECK_FALSE(fs::exists(dir.file("r/report.pdf")));
+    CHECK_FALSE(fs::exists(dir.file("r/index.html")));
+
+    // A "browser" that runs and writes half a file where it was told to print: the report is
+    // written, the print is rejected in one line on stderr, and no report.pdf (nor a temporary) is left.
+    const std::string fake = dir.file("fake-chromium");
+    {
+        std::ofstream script(fake);
+        script << "#!/bin/sh\nfor a in \"$@\"; do case \"$a\" in --print-to-pdf=*) printf 'PD' > \"${a#--print-to-pdf=}\";; "
+                  "esac; done\nexit 0\n";
+    }
+    fs::permissions(fake, fs::perms::owner_all);
+    const Run half = run_shell("( BARYVIZ_CHROMIUM=" + quote(fake) + " " + cli + " report -o " + quote(dir.file("r")) +
+                               " --size 16 --threads 1 --pdf > /dev/null )");  // stderr alone
+    CHECK(half.status == 2);
+    CHECK(line_count(half.output) == 1);
+    CHECK(contains(half.output, "not a PDF"));
+    CHECK(fs::is_regular_file(dir.file("r/index.html")));
+    CHECK_FALSE(fs::exists(dir.file("r/report.pdf")));
+    CHECK(no_temporaries(dir.file("r")));
+
+    // One that fails: its exit status is reported, an earlier report.pdf is left as it was.
+    { std::ofstream(dir.file("r/report.pdf")) << "%PDF-earlier"; }
+    const Run fails = run_shell("( BARYVIZ_CHROMIUM=/bin/false " + cli + " report -o " + quote(dir.file("r")) +
+                                " --size 16 --threads 1 --pdf > /dev/null )");
+    CHECK(fails.status == 2);
+    CHECK(line_count(fails.output) == 1);
+    CHECK(contains(fails.output, "exited with status 1"));
+    CHECK(read_bytes(dir.file("r/report.pdf")) == "%PDF-earlier");
 }
