@@ -20,7 +20,7 @@ std::size_t lines_of(const std::string& s) {
 
 }  // namespace
 
-TEST_CASE("render: lines, points and blend reach the image; blend 1 is the opaque image; shader is plain --wireframe") {
+TEST_CASE("render: lines points and blend reach the image -- blend 1 is the opaque image -- shader is plain --wireframe") {
     ScratchDir dir("overlay-cli");
     const std::string scene = "render --shape torus:1,0.4,24,12 --view tilted --size 96x96";
     auto png = [&](const std::string& name, const std::string& options) {
@@ -49,7 +49,7 @@ TEST_CASE("render: lines, points and blend reach the image; blend 1 is the opaqu
     CHECK(a.pixels == b.pixels);
 }
 
-TEST_CASE("render: a bad --blend, --point-size or --wireframe-style is a one-line error with exit 2") {
+TEST_CASE("render: a bad --blend or --point-size or --wireframe-style is a one-line error with exit 2") {
     ScratchDir dir("overlay-cli");
     const std::string scene = "render --shape icosphere:1 --size 32x32 -o " + quote(dir.file("x.png")) + " ";
     const char* bad[][2] = {

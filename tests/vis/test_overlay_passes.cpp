@@ -190,7 +190,7 @@ TEST_CASE("wireframe lines on a plane: the offset surface hides no line pixel") 
     }
 }
 
-TEST_CASE("points light exactly the pixels a direct draw of the vertices lights, over the lines") {
+TEST_CASE("points light exactly the pixels a direct draw of the vertices lights over the lines") {
     const Shape shape("icosphere:2");
     for (float size : {1.0f, 4.0f, 7.0f}) {
         CAPTURE(size);
@@ -226,7 +226,7 @@ TEST_CASE("blend 1 is the opaque image bit for bit") {
     CHECK(vis::render_image(s, mode("curvature-gouraud")).pixels == opaque.pixels);
 }
 
-TEST_CASE("blend A: every pixel is A times the mode plus 1 - A times the Phong surface, within 1/255") {
+TEST_CASE("blend A: every pixel is A times the mode plus 1 - A times the Phong surface within 1/255") {
     const Shape shape("torus:1,0.4,24,12");
     for (const char* name : {"curvature-gouraud", "edge-linear", "barycentric", "face-flat"}) {
         for (float a : {0.5f, 0.25f}) {
@@ -258,7 +258,7 @@ TEST_CASE("blend A: every pixel is A times the mode plus 1 - A times the Phong s
     }
 }
 
-TEST_CASE("lines, points and blend: identical pixels for 1 and 2 threads and tile sizes 8 and 64") {
+TEST_CASE("lines points and blend: identical pixels for 1 and 2 threads and tile sizes 8 and 64") {
     const Shape shape("torus:1,0.4,24,12");
     struct Variant {
         const char* mode;
