@@ -458,7 +458,8 @@ template <class V, class FS>
             // same run_fragment_shader instance as the single-sample path's, written here: a second
             // call site, a wrapper (inline or not) or the five-parameter instance made GCC keep the
             // phong shader out of line in the single-sample shade_quad, flatten or not (phong
-            // icosphere:2 at 1024², 1 thread: 1,778,626,379 -> 1,816,380,825 Ir, +2.1%, measured).
+            // icosphere:2 at 1024², 1 thread: 1,778,626,379 -> 1,816,380,825 Ir, +2.1%, measured);
+            // as written: 1,778,628,925 Ir (+0.0001% against 8eb7a03's tree), PNG byte-identical.
             FragmentResult verdict;
             if constexpr (fragment_shader_writes_sample_mask<FS>()) {
                 verdict = run_fragment_shader(fs, f, color, frag_depth, sample_mask);
