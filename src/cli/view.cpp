@@ -23,6 +23,7 @@
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/vis/builtin_data.hpp"
 #include "baryviz/vis/mesh_geometry.hpp"
+#include "baryviz/vis/overlay_passes.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -49,14 +50,15 @@ constexpr const char* kKeys =
     "  S            save a screenshot (the --screenshot name, or baryviz-view-N.png)\n"
     "  Home / 0     reset the camera              H  this help          Q / Esc  quit";
 
-// The reference's image of `scene` seen by `camera` (vis::render with a camera of our own).
+// The reference's image of `scene` seen by `camera` (vis::render with a camera of our own: the same
+// passes).
 ImageRGBA8 reference_image(const vis::Scene& scene, const vis::RenderMode& mode, const vis::Camera& camera) {
     vis::validate_scene(scene, mode);
     vis::Scene s = scene;
     s.state.viewport = {0, 0, s.width, s.height};
-    Framebuffer fb(s.width, s.height);
+    Framebuffer fb(s.width, s.height);  // single-sample, as the window's default framebuffer
     fb.clear(s.background, 1.0f);
-    mode.draw(s, camera, fb);
+    vis::draw_scene_passes(s, mode, camera, fb);  // the mode, and the --wireframe-style lines / --points / --blend passes
     return fb.read_rgba8();
 }
 
