@@ -318,7 +318,7 @@ TEST_CASE("report --pdf: a PDF with a page or more per section, the HTML unchang
     CHECK(no_temporaries(dir.file("r")));
 }
 
-TEST_CASE("report --pdf without Chromium fails in one line and writes nothing; a failed print leaves no report.pdf") {
+TEST_CASE("report --pdf without Chromium fails in one line and writes nothing -- a failed print leaves no report.pdf") {
     const ScratchDir dir("report-pdf-missing");
     const std::string cli = "'" + std::string(BARYVIZ_CLI_PATH) + "'";
     // No such binary: refused before any work.

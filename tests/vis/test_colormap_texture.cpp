@@ -98,7 +98,7 @@ TEST_CASE("colour-map texture: a map with a texture reads the texture, not its t
     CHECK(fake.at(std::nanf("")) == vis::no_data_color);
 }
 
-TEST_CASE("colour-map texture: GLSL samples a sampler1D; the table's function has none") {
+TEST_CASE("colour-map texture: GLSL samples a sampler1D -- the table's function has none") {
     const vis::ColorMap& plain = vis::colormap_by_name("turbo");
     const std::string a = vis::glsl_colormap_function(plain, "color_map_at");
     const std::string b = vis::glsl_colormap_function(vis::colormap_texture_variant(plain), "color_map_at");

@@ -128,7 +128,7 @@ TEST_CASE("texture mode: lit, the texel multiplies the material's diffuse reflec
     CHECK(brighter == 0);
 }
 
-TEST_CASE("texture mode: the built-in shapes have texture coordinates on every corner, in [0, 1]") {
+TEST_CASE("texture mode: the built-in shapes have texture coordinates on every corner, in 0..1") {
     for (const ShapeInfo& info : shape_catalog()) {
         const Mesh m = make_shape(info.name);
         CAPTURE(info.name);
