@@ -63,6 +63,7 @@ struct Shot {
     std::string mode;
     std::string options;
     std::string caption;
+    bool needs_uvs = false;  // drawn only on meshes with texture coordinates (mode texture)
 };
 
 // The shots, in the order of the "every mode" grid.
@@ -95,6 +96,12 @@ std::vector<Shot> gallery_shots() {
         {"corner-regions", "curvature-constant", "--data angle --borders --colorbar",
          "curvature-constant on corner data: the interior angle of each corner"},
         {"face-flat", "face-flat", "--data area --colorbar", "face-flat: triangle area per face"},
+        {"texture", "texture", "", "texture (1.3, GL 4.6 8.14): Phong with rho_d sampled from a 2D texture, the built-in checker",
+         true},
+        {"phong-lines-points", "phong", "--wireframe-style lines --points --point-size 4",
+         "phong with the edges as GL lines (--wireframe-style lines) and the vertices as GL points (--points)"},
+        {"curvature-blend", "curvature-gouraud", "--blend 0.6 --colorbar",
+         "curvature-gouraud --blend 0.6: the data at 60 % opacity over the Phong-lit surface"},
     };
 }
 
@@ -315,7 +322,10 @@ int run_gallery(int argc, char** argv) {
     // The listings as printed beside their corrections (gallery_literal.hpp), likewise.
     std::ostringstream literal_html;
     write_thesis_literal_section(fs::path(out), size, threads, literal_html);
-    const std::size_t total = meshes.size() * shots.size();
+    std::size_t total = 0;
+    for (const GalleryMesh& gm : meshes) {
+        for (const Shot& shot : shots) total += !(shot.needs_uvs && gm.mesh.corner_uvs.empty());
+    }
     std::size_t done = 0;
     const auto start = std::chrono::steady_clock::now();
     std::vector<std::vector<Rendered>> rendered(meshes.size());
@@ -334,6 +344,7 @@ int run_gallery(int argc, char** argv) {
         // Lines every few pixels hide what they outline: no borders or wireframe on dense meshes.
         const bool dense = gm.mesh.triangle_count() * 60 > static_cast<std::size_t>(side) * side;
         for (const Shot& shot : shots) {
+            if (shot.needs_uvs && gm.mesh.corner_uvs.empty()) continue;  // e.g. the armadillo: no vt
             const auto t0 = std::chrono::steady_clock::now();
             // The command printed under the image, then parsed by `render`'s own code into the
             // scene drawn: the caption is right by construction.
@@ -344,6 +355,8 @@ int run_gallery(int argc, char** argv) {
             }
             if (dense) {
                 std::erase_if(words, [](const std::string& w) { return w == "--borders" || w == "--wireframe"; });
+                const auto style = std::find(words.begin(), words.end(), "--wireframe-style");
+                if (style != words.end()) words.erase(style, std::min(style + 2, words.end()));
             }
             const vis::RenderMode& mode = vis::render_mode_by_name(shot.mode);
             if (option_value(words, "--data").value_or(std::string(mode.default_data)) == "dihedral") {
@@ -398,9 +411,8 @@ int run_gallery(int argc, char** argv) {
              << "</code></figcaption></figure>\n";
     };
     auto find = [&](std::size_t mesh, const std::string& key) -> const Rendered& {
-        const auto& list = rendered[mesh];
-        for (std::size_t i = 0; i < shots.size(); ++i) {
-            if (shots[i].key == key) return list[i];
+        for (const Rendered& r : rendered[mesh]) {
+            if (r.file == meshes[mesh].slug + "/" + key + ".png") return r;
         }
         throw std::logic_error("gallery: no shot " + key);
     };

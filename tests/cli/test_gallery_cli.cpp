@@ -98,9 +98,10 @@ TEST_CASE("gallery: the command under each image renders exactly that image -- t
         CHECK(read_bytes(out) == read_bytes(dir.file("g/" + file)));
         ++checked;
     }
-    // 8 meshes (7 shapes and the shipped armadillo) x 17 shots, plus 3 comparisons x 3 shots x 8.
-    CHECK(figures >= 8 * 17 + 3 * 3 * 8);
-    CHECK(armadillo_figures == 17 + 3 * 3);
+    // 7 shapes x 20 shots and the shipped armadillo's 19 (no texture coordinates: no texture shot),
+    // plus 3 comparisons x 3 shots x 8 meshes.
+    CHECK(figures >= 7 * 20 + 19 + 3 * 3 * 8);
+    CHECK(armadillo_figures == 19 + 3 * 3);
     CHECK(checked >= 24);
     int images = 0, armadillo_images = 0;
     for (const auto& entry : std::filesystem::recursive_directory_iterator(dir.file("g"))) {
@@ -108,8 +109,10 @@ TEST_CASE("gallery: the command under each image renders exactly that image -- t
         images += png;
         armadillo_images += png && entry.path().parent_path().filename() == "armadillo";
     }
-    CHECK(images >= 8 * 17);
-    CHECK(armadillo_images == 17);
+    CHECK(images >= 7 * 20 + 19);
+    CHECK(armadillo_images == 19);
+    CHECK(std::filesystem::exists(dir.file("g/torus_1_0_4_32_16/texture.png")));
+    CHECK_FALSE(std::filesystem::exists(dir.file("g/armadillo/texture.png")));
 
     // The shipped armadillo's row: credited, each command naming the file where this build finds
     // it (the source tree's data/), its images twice --size high, the shapes' at --size.
