@@ -65,7 +65,10 @@ TEST_CASE("render: a bad --blend or --point-size or --wireframe-style is a one-l
         {"--mode phong --points --point-size nan", "--point-size"},
         {"--mode phong --wireframe-style dotted", "--wireframe-style"},
     };
-    for (const auto& [options, flag] : bad) {
+    for (const auto& row : bad) {
+        // Not a structured binding: CAPTURE's lambda cannot capture one before C++20's P1091
+        // (Clang 14 refuses it).
+        const std::string options = row[0], flag = row[1];
         const Run r = run_baryviz(scene + options);
         CAPTURE(options);
         CAPTURE(r.output);
