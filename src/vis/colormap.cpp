@@ -17,15 +17,25 @@ constexpr Rgb k_thesis[3] = {{1.0f, 0.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, {0.0f, 0.0f
 std::span<const Rgb> thesis() { return k_thesis; }
 }  // namespace tables
 
+namespace {
+
+// The texture variant's lookup of t in [0, 1] (colormap.hpp). Out of line and cold, so that the
+// table lookup below compiles as it did before the variant existed: inlined here, the sampler's
+// code and its static's guard made every ColorMap::map call 13 % dearer (callgrind,
+// curvature-constant on bumpy-sphere:5 at 1024², 125.5M -> 142.1M Ir in ColorMap::map).
+[[gnu::noinline, gnu::cold]] glm::vec3 texture_lookup(const Texture& texture, float t, int entries) {
+    static const SamplerState sampler = colormap_texture_sampler();
+    const glm::vec4 c = textureLod(sampler, texture, glm::vec3(colormap_texture_coord(t, entries), 0.0f, 0.0f), 0.0f);
+    return {c.x, c.y, c.z};
+}
+
+}  // namespace
+
 glm::vec3 ColorMap::at(float t) const {
     if (t != t) return no_data_color;  // NaN
     if (t < 0.0f) t = 0.0f;
     if (t > 1.0f) t = 1.0f;
-    if (texture_ != nullptr) {
-        static const SamplerState sampler = colormap_texture_sampler();
-        const glm::vec4 c = textureLod(sampler, *texture_, glm::vec3(colormap_texture_coord(t, static_cast<int>(table_.size())), 0.0f, 0.0f), 0.0f);
-        return {c.x, c.y, c.z};
-    }
+    if (texture_ != nullptr) return texture_lookup(*texture_, t, static_cast<int>(table_.size()));
     const int last = static_cast<int>(table_.size()) - 1;  // >= 1
     const float x = t * static_cast<float>(last);
     int i = static_cast<int>(x);  // x >= 0: truncation is floor
