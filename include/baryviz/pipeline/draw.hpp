@@ -163,6 +163,7 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
     using GOut = typename GS::Output;
     check_fp_contraction();  // this function's arithmetic is compiled with the caller's flags
     detail::validate_render_state(state, fb);
+    detail::check_fragment_outputs<FS>(fb);
     const int threads = resolve_thread_count(state.threads);
     detail::check_indices(indices, vertices.size(), threads);
 
@@ -170,7 +171,7 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
 
     const detail::TileGrid grid = detail::make_tile_grid(fb.width(), fb.height(), state, fb.multisampled());
     const ClipPlanes planes = make_clip_planes(state.viewport, state.subpixel_bits);
-    const detail::PrimitiveContext<GOut> ctx{state, planes, grid};
+    const detail::PrimitiveContext<GOut> ctx{state, planes, grid, fb.depth_format() == DepthFormat::depth24_stencil8};
     DrawScratch& scratch = this_thread_draw_scratch();
 
     // 1. Vertex stage.

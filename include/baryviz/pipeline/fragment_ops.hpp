@@ -108,10 +108,15 @@
 // what it was and what removed it: tile_raster.hpp, above shade_quad_as.
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/pipeline/render_state.hpp"
+#include "baryviz/pipeline/shader.hpp"
+#include "baryviz/util/error.hpp"
 
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <string>
+#include <tuple>
+#include <utility>
 
 #include <glm/vec4.hpp>
 
@@ -342,11 +347,37 @@ struct SampleSite {
 // so the default state pays no extra branch per fragment, and there is one instantiation of the
 // raster stage per shader (a second one, a template parameter per colour path, made GCC stop
 // inlining the phong shader into shade_quad: +2.1% instructions at the defaults, measured).
+// Any other target format, and a depth24_stencil8 buffer (whose depth is converted,
+// depth24_value), take the general write too.
 enum class FragmentWrite : std::uint8_t { rgba8, rgba32f, general };
 
-inline FragmentWrite fragment_write(const RenderState& state, ColorFormat format) {
-    if (state.blend.enabled || !state.blend.write_mask.all()) return FragmentWrite::general;
-    return format == ColorFormat::rgba8 ? FragmentWrite::rgba8 : FragmentWrite::rgba32f;
+inline FragmentWrite fragment_write(const RenderState& state, ColorFormat format, DepthFormat depth = DepthFormat::depth32f_stencil8) {
+    const BlendState& b = blend_state_of(state, 0);
+    if (b.enabled || !b.write_mask.all() || depth == DepthFormat::depth24_stencil8) return FragmentWrite::general;
+    if (format == ColorFormat::rgba8) return FragmentWrite::rgba8;
+    return format == ColorFormat::rgba32f ? FragmentWrite::rgba32f : FragmentWrite::general;
+}
+
+// InputError when fragment shader FS's outputs do not fit `fb`'s targets: output i, when the
+// framebuffer has a target i, must be a glm::vec4 for a float or unorm target and a glm::uvec4
+// for an integer one (a single-colour shader is a glm::vec4 output 0). Every draw checks it.
+template <class FS>
+void check_fragment_outputs(const Framebuffer& fb) {
+    const auto check = [&](int i, bool integer_output) {
+        if (i >= fb.color_targets()) return;
+        if (is_integer_format(fb.format(i)) != integer_output) {
+            throw InputError("fragment output " + std::to_string(i) + " is " + (integer_output ? "a uvec4" : "a vec4") +
+                             " but colour target " + std::to_string(i) + " is " + std::string(color_format_name(fb.format(i))) +
+                             (integer_output ? " (uvec4 outputs are for r32ui and rgba32ui)" : " (an integer target takes a uvec4 output)"));
+        }
+    };
+    if constexpr (fragment_shader_has_outputs<FS>()) {
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            (check(static_cast<int>(I), std::is_same_v<std::tuple_element_t<I, fragment_color_t<FS>>, glm::uvec4>), ...);
+        }(std::make_index_sequence<std::tuple_size_v<fragment_color_t<FS>>>{});
+    } else {
+        check(0, false);
+    }
 }
 
 // The fragment operations of one draw on one framebuffer. One per raster task (a tile): it
@@ -358,16 +389,20 @@ public:
     FragmentOps(Framebuffer& fb, const RenderState& state, ShaderTestTraits shader = {})
         : fb_(fb),
           depth_test_(state.depth_test),
-          depth_write_(state.depth_test != DepthTest::off && state.depth_write),
-          stencil_(state.stencil.enabled),
+          depth24_(fb.depth_format() == DepthFormat::depth24_stencil8),
+          depth_write_(state.depth_test != DepthTest::off && state.depth_write && !depth24_),
+          depth24_write_(state.depth_test != DepthTest::off && state.depth_write && depth24_),
+          stencil_(state.stencil.enabled && fb.has_stencil_buffer()),
           timing_(test_timing(state, shader)),
-          general_(state.stencil.enabled || timing_ == TestTiming::late),
-          write_(fragment_write(state, fb.format())),
-          blend_(state.blend),
+          general_(stencil_ || timing_ == TestTiming::late || depth24_),
+          write_(fragment_write(state, fb.format(), fb.depth_format())),
+          blend_(blend_state_of(state, 0)),
           constant_(state.blend_constant),
           back_(state.stencil.back),
-          front_(state.stencil.front) {
-        const ColorMask& m = state.blend.write_mask;
+          front_(state.stencil.front),
+          targets_(fb.color_targets()) {
+        for (int t = 0; t < targets_; ++t) target_blend_[static_cast<std::size_t>(t)] = blend_state_of(state, t);
+        const ColorMask& m = blend_.write_mask;
         const std::uint8_t bytes[4] = {static_cast<std::uint8_t>(m.r ? 0xFF : 0), static_cast<std::uint8_t>(m.g ? 0xFF : 0),
                                        static_cast<std::uint8_t>(m.b ? 0xFF : 0), static_cast<std::uint8_t>(m.a ? 0xFF : 0)};
         std::memcpy(&mask8_, bytes, 4);
@@ -392,6 +427,7 @@ public:
     // unless the shader asked for early fragment tests, since test_timing chooses early only
     // then) or after it (late tests, on its final depth).
     bool tests(const FragmentSite& s) {
+        const float z = stored_depth(s.z);
         if (stencil_) {
             const StencilFaceOps& f = face(s);
             std::uint8_t& stored = *fb_.stencil_at(s.x, s.y);
@@ -399,14 +435,18 @@ public:
                 f.update(stored, f.sfail);
                 return false;
             }
-            if (!depth_passes(depth_test_, s.z, fb_.depth(s.x, s.y))) {
+            if (!depth_passes(depth_test_, z, fb_.depth(s.x, s.y))) {
                 f.update(stored, f.dpfail);
                 return false;
             }
             return true;
         }
-        return depth_passes(depth_test_, s.z, fb_.depth(s.x, s.y));
+        return depth_passes(depth_test_, z, fb_.depth(s.x, s.y));
     }
+
+    // The depth a test compares and a write stores for a fragment of depth z: z, or on a
+    // depth24_stencil8 buffer its 24-bit value (framebuffer.hpp, depth24_value).
+    float stored_depth(float z) const { return depth24_ ? depth24_value(z) : z; }
 
     // The depth and colour writes of a fragment that passed the tests and that the shader kept.
     void write(const FragmentSite& s, const glm::vec4& color) {
@@ -432,41 +472,61 @@ public:
     // them: its depth and stencil updates stay (GL 4.6 §15.2.4), its colour is not written.
     void write_depth_stencil(const FragmentSite& s) {
         if (depth_write_) fb_.set_depth(s.x, s.y, s.z);
+        if (depth24_write_) fb_.set_depth(s.x, s.y, depth24_value(s.z));
         stencil_pass_update(s);
+    }
+
+    // The writes of a shader with several outputs (shader.hpp, FragmentOutputs): depth, then
+    // output i to target i for every i both have, each with its own blending and write mask.
+    template <class... T>
+    void write(const FragmentSite& s, const std::tuple<T...>& outputs) {
+        if (depth_write_) fb_.set_depth(s.x, s.y, s.z);
+        if (depth24_write_) fb_.set_depth(s.x, s.y, depth24_value(s.z));
+        write_outputs(fb_.element(s.x, s.y), outputs);
+    }
+    template <class... T>
+    void sample_write(const SampleSite& s, const std::tuple<T...>& outputs) {
+        if (depth_write_) fb_.set_depth(s.x, s.y, s.sample, s.z);
+        if (depth24_write_) fb_.set_depth(s.x, s.y, s.sample, depth24_value(s.z));
+        write_outputs(fb_.element(s.x, s.y, s.sample), outputs);
     }
 
     // --- Per sample (multisampled framebuffers; the same rules as the members above) ---------
 
     // The stencil test, then the depth test, of one sample, with their failure updates.
     bool sample_tests(const SampleSite& s) {
-        const float stored_depth = fb_.depth(s.x, s.y, s.sample);
+        const float stored = fb_.depth(s.x, s.y, s.sample);
+        const float z = stored_depth(s.z);
         if (stencil_) {
             const StencilFaceOps& f = s.front_facing ? front_ : back_;
-            std::uint8_t& stored = *fb_.stencil_at(s.x, s.y, s.sample);
-            if (!f.passes(stored)) {
-                f.update(stored, f.sfail);
+            std::uint8_t& stencil = *fb_.stencil_at(s.x, s.y, s.sample);
+            if (!f.passes(stencil)) {
+                f.update(stencil, f.sfail);
                 return false;
             }
-            if (!depth_passes(depth_test_, s.z, stored_depth)) {
-                f.update(stored, f.dpfail);
+            if (!depth_passes(depth_test_, z, stored)) {
+                f.update(stencil, f.dpfail);
                 return false;
             }
             return true;
         }
-        return depth_passes(depth_test_, s.z, stored_depth);
+        return depth_passes(depth_test_, z, stored);
     }
 
     // The depth and colour writes of a sample that passed the tests.
     void sample_write(const SampleSite& s, const glm::vec4& color) {
         if (depth_write_) fb_.set_depth(s.x, s.y, s.sample, s.z);
+        if (depth24_write_) fb_.set_depth(s.x, s.y, s.sample, depth24_value(s.z));
         if (write_ == FragmentWrite::rgba8) {
             unorm8x4_from_float(color, fb_.rgba8_at(s.x, s.y, s.sample));
         } else if (write_ == FragmentWrite::rgba32f) {
             fb_.rgba32f_at(s.x, s.y, s.sample) = color;
         } else if (fb_.format() == ColorFormat::rgba8) {
             write_general_rgba8(fb_.rgba8_at(s.x, s.y, s.sample), color);
-        } else {
+        } else if (fb_.format() == ColorFormat::rgba32f) {
             write_general_rgba32f(fb_.rgba32f_at(s.x, s.y, s.sample), color);
+        } else {
+            write_target(0, fb_.element(s.x, s.y, s.sample), color);
         }
     }
 
@@ -478,6 +538,7 @@ public:
 
     void sample_write_depth_stencil(const SampleSite& s) {
         if (depth_write_) fb_.set_depth(s.x, s.y, s.sample, s.z);
+        if (depth24_write_) fb_.set_depth(s.x, s.y, s.sample, depth24_value(s.z));
         sample_stencil_pass_update(s);
     }
 
@@ -511,17 +572,41 @@ private:
     // Inlined: an out-of-line call in shade_quad's loop made GCC keep fewer values in registers
     // (+1.6% instructions at the defaults, measured); inlined, the cold branch costs +0.3%.
     [[gnu::always_inline]] inline void write_general(const FragmentSite& s, const glm::vec4& color) {
+        if (depth24_write_) fb_.set_depth(s.x, s.y, depth24_value(s.z));
         if (fb_.format() == ColorFormat::rgba8) {
             write_general_rgba8(fb_.rgba8_at(s.x, s.y), color);
-        } else {
+        } else if (fb_.format() == ColorFormat::rgba32f) {
             write_general_rgba32f(fb_.rgba32f_at(s.x, s.y), color);
+        } else {
+            write_target(0, fb_.element(s.x, s.y), color);
         }
+    }
+
+    // One output to target t's element i: any float or unorm format (blended, converted and
+    // masked: color_target.hpp), or an integer one (masked only). Out of line and cold: the
+    // formats other than rgba8 and rgba32f, and several outputs.
+    [[gnu::noinline, gnu::cold]] void write_target(int t, std::size_t i, const glm::vec4& color) {
+        ColorTarget& c = fb_.target(t);
+        const BlendState& b = target_blend_[static_cast<std::size_t>(t)];
+        const glm::vec4 out = b.enabled ? blend_rgba(b, color, c.load(i), constant_, is_unorm8_format(c.format())) : color;
+        c.store(i, out, b.write_mask);
+    }
+    [[gnu::noinline, gnu::cold]] void write_target(int t, std::size_t i, const glm::uvec4& value) {
+        fb_.target(t).store_uint(i, value, target_blend_[static_cast<std::size_t>(t)].write_mask);
+    }
+    template <class... T>
+    void write_outputs(std::size_t i, const std::tuple<T...>& outputs) {
+        [&]<std::size_t... I>(std::index_sequence<I...>) {
+            ((static_cast<int>(I) < targets_ ? write_target(static_cast<int>(I), i, std::get<I>(outputs)) : void()), ...);
+        }(std::index_sequence_for<T...>{});
     }
 
     Framebuffer& fb_;
     DepthTest depth_test_;
-    bool depth_write_;      // the depth test is on and depth writes are enabled
-    bool stencil_;  // the stencil test is on
+    bool depth24_;          // a depth24_stencil8 buffer: depths converted (stored_depth)
+    bool depth_write_;      // the depth test is on and depth writes are enabled (a float depth buffer)
+    bool depth24_write_;    // the same on a depth24_stencil8 buffer (written by the general paths)
+    bool stencil_;  // the stencil test is on and the framebuffer has a stencil buffer
     TestTiming timing_;
     bool general_;
     FragmentWrite write_;
@@ -530,6 +615,8 @@ private:
     glm::vec4 constant_;
     std::uint32_t mask8_ = 0;  // the write mask as bytes 0xFF / 0x00 in r, g, b, a order
     StencilFaceOps back_, front_;
+    int targets_;
+    std::array<BlendState, kMaxColorTargets> target_blend_{};  // blend_state_of each target
 };
 
 }  // namespace baryviz::detail

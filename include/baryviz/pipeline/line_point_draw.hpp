@@ -105,11 +105,11 @@ namespace baryviz {
 template <class FS, class Vertex>
 concept PointFragmentStage =
     (!fragment_shader_writes_depth<FS>() &&
-     requires(const FS& fs, const PointFragment<Vertex>& f, glm::vec4& color) {
+     requires(const FS& fs, const PointFragment<Vertex>& f, fragment_color_t<FS>& color) {
          { fs(f, color) } -> std::same_as<FragmentResult>;
      }) ||
     (fragment_shader_writes_depth<FS>() &&
-     requires(const FS& fs, const PointFragment<Vertex>& f, glm::vec4& color, float& frag_depth) {
+     requires(const FS& fs, const PointFragment<Vertex>& f, fragment_color_t<FS>& color, float& frag_depth) {
          { fs(f, color, frag_depth) } -> std::same_as<FragmentResult>;
      });
 
@@ -213,8 +213,8 @@ std::optional<SetupLine<V>> setup_line(const V& va, const V& vb, const Projected
     return s;
 }
 
-template <class FS, class F>
-FragmentResult call_point_line_shader(const FS& fs, const F& f, glm::vec4& color, float& frag_depth) {
+template <class FS, class F, class Color>
+FragmentResult call_point_line_shader(const FS& fs, const F& f, Color& color, float& frag_depth) {
     if constexpr (fragment_shader_writes_depth<FS>()) {
         return fs(f, color, frag_depth);
     } else {
@@ -252,7 +252,7 @@ void shade_point_line_quad(int x, int y, unsigned mask, FragmentOps& ops, const 
     for (int lane = 0; lane < kQuadLanes; ++lane) {
         if (!(passed & lane_bit(lane))) continue;
         const FragT& f = quad[lane];
-        glm::vec4 color(0.0f);
+        fragment_color_t<FS> color = initial_fragment_color<FS>();
         float frag_depth = f.frag_coord.z;
         const FragmentResult verdict = call_point_line_shader(fs, f, color, frag_depth);
         const int px = x + lane_dx(lane), py = y + lane_dy(lane);
@@ -408,7 +408,7 @@ void shade_point_line_quad_multisample(int x, int y, const std::array<std::uint3
     for (int lane = 0; lane < kQuadLanes; ++lane) {
         if (passed[lane] == 0) continue;
         const FragT& f = quad[lane];
-        glm::vec4 color(0.0f);
+        fragment_color_t<FS> color = initial_fragment_color<FS>();
         float frag_depth = f.frag_coord.z;
         const FragmentResult verdict = call_point_line_shader(fs, f, color, frag_depth);
         const int px = x + lane_dx(lane), py = y + lane_dy(lane);
@@ -606,6 +606,7 @@ void draw_points_lines(Framebuffer& fb, const RenderState& state, const VS& vert
         if (!points) throw InputError("draw_points_lines: this fragment shader takes PointFragment: it draws points only");
     }
     detail::check_point_line_draw("draw_points_lines", fb, state, points, raster);
+    detail::check_fragment_outputs<FS>(fb);
     if (!points && elements.size() % 2 != 0) {
         throw InputError("draw_points_lines: " + std::to_string(elements.size()) + " vertex numbers for lines (not even)");
     }
@@ -657,6 +658,7 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
     constexpr bool points = geometry_output_v<GS> == GeometryOutput::points;
     check_fp_contraction();
     detail::check_point_line_draw("draw", fb, state, points, raster);
+    detail::check_fragment_outputs<FS>(fb);
     const int threads = resolve_thread_count(state.threads);
     detail::check_indices(indices, vertices.size(), threads);
     if (state.stencil.enabled) fb.ensure_stencil(threads);

@@ -54,6 +54,7 @@ struct PrimitiveContext {
     const RenderState& state;
     const ClipPlanes& planes;
     const TileGrid& grid;
+    bool depth24 = false;  // the framebuffer's depth is depth24_stencil8 (polygon offset's r)
 };
 
 // A vertex classified against the clip planes and, when inside all of them, projected and
@@ -130,20 +131,23 @@ inline bool same_bits(const glm::vec4& a, const glm::vec4& b) { return std::memc
 //   * the slopes in window pixels from the snapped setup: z = z_0 + λ_1·(z_1 − z_0) +
 //     λ_2·(z_2 − z_0) with λ_i = E_i / 2A, so ∂z/∂x = (A_1·(z_1 − z_0) + A_2·(z_2 − z_0)) ·
 //     (2^bits / 2A), ∂z/∂y with the B_i; DZ = max(|∂z/∂x|, |∂z/∂y|);
-//   * r = 2^(e − 23), e = ilogb(max(|z_0|, |z_1|, |z_2|)), at least −126 (also for all-zero depths);
+//   * r = 2^(e − 23), e = ilogb(max(|z_0|, |z_1|, |z_2|)), at least −126 (also for all-zero depths)
+//     -- on a depth24_stencil8 buffer r = 2^-24 instead, the fixed-point buffer's resolution
+//     (GL leaves r "implementation-dependent" for fixed-point buffers; llvmpipe's, measured by
+//     tests/gl/test_render_targets_vs_reference.cpp);
 //   * o = factor · DZ + r · units.
 // llvmpipe computes the same quantities in float from its own (unsnapped) setup, so a sloped
 // triangle's offset may differ in the last bits; with factor = 0 on a triangle of constant depth
 // both are exactly z + units · r.
 inline double polygon_offset(const PolygonOffset& offset, const TriangleEdges& edges, double inv_twice_area,
-                             const AttributePlane& z, float z0, float z1, float z2) {
+                             const AttributePlane& z, float z0, float z1, float z2, bool depth24 = false) {
     const double per_pixel = static_cast<double>(std::int64_t{1} << edges.subpixel_bits) * inv_twice_area;
     const double dzdx = (static_cast<double>(edges.edge[1].a) * z.delta1 + static_cast<double>(edges.edge[2].a) * z.delta2) * per_pixel;
     const double dzdy = (static_cast<double>(edges.edge[1].b) * z.delta1 + static_cast<double>(edges.edge[2].b) * z.delta2) * per_pixel;
     const double dz = std::max(std::fabs(dzdx), std::fabs(dzdy));
     const float zmax = std::max({std::fabs(z0), std::fabs(z1), std::fabs(z2)});
     const int e = zmax > 0.0f ? std::max(std::ilogb(zmax), -126) : -126;
-    const double r = std::ldexp(1.0, e - 23);
+    const double r = depth24 ? 0x1p-24 : std::ldexp(1.0, e - 23);
     const double a = static_cast<double>(offset.factor) * dz, b = r * static_cast<double>(offset.units);
     return a + b;
 }
@@ -169,7 +173,8 @@ void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const Projec
     for (int i = 0; i < 3; ++i) t.inv_w[i] = v[i]->inv_w;
     t.z = attribute_plane(v[0]->z, v[1]->z, v[2]->z);
     if (ctx.state.polygon_offset.fill) {
-        t.z.base += polygon_offset(ctx.state.polygon_offset, t.edges, t.inv_twice_area, t.z, v[0]->z, v[1]->z, v[2]->z);
+        t.z.base += polygon_offset(ctx.state.polygon_offset, t.edges, t.inv_twice_area, t.z, v[0]->z, v[1]->z, v[2]->z,
+                                   ctx.depth24);
     }
     for (std::size_t k = 0; k < attribute_count_v<V>; ++k) {
         t.attributes[k] = attribute_plane(attributes[0][k], attributes[1][k], attributes[2][k]);

@@ -9,7 +9,9 @@
 //   * window depth = z_ndc * 0.5 + 0.5 (glDepthRange(0, 1)); near and far clipping at z = ±w;
 //   * pixel (x, y) has its centre at (x + 0.5, y + 0.5);
 //   * front faces are counter-clockwise in window coordinates (glFrontFace(GL_CCW)).
+#include <array>
 #include <cstdint>
+#include <optional>
 
 #include <glm/vec4.hpp>
 
@@ -56,12 +58,17 @@ struct ColorMask {
     bool operator==(const ColorMask&) const = default;
 };
 
+// GL_MAX_DRAW_BUFFERS / GL_MAX_COLOR_ATTACHMENTS as a GL 4.6 implementation must offer at least:
+// the most colour targets a framebuffer has (framebuffer.hpp) and a fragment shader writes.
+inline constexpr int kMaxColorTargets = 8;
+
 // The blending and write mask of ONE colour target (as Vulkan's per-attachment
 // VkPipelineColorBlendAttachmentState and GL's glEnablei / glBlendFuncSeparatei /
-// glColorMaski). Today a framebuffer has one colour target, so RenderState has one BlendState;
-// multiple render targets will make it one per target (the blend constant stays global, as in GL
-// and Vulkan). The arithmetic and its precision: fragment_ops.hpp. The defaults (blending off,
-// every channel written) are the plain colour write, at no cost.
+// glColorMaski). RenderState::blend is every target's (GL's non-indexed calls set every draw
+// buffer), RenderState::target_blend[i] overrides it for target i (the indexed calls); the blend
+// constant is global, as in GL and Vulkan. Integer targets are never blended (GL 4.6 §17.3.6);
+// their write mask applies. The arithmetic and its precision: fragment_ops.hpp. The defaults
+// (blending off, every channel written) are the plain colour write, at no cost.
 struct BlendState {
     bool enabled = false;  // glEnable(GL_BLEND)
     BlendEquation equation_rgb = BlendEquation::add, equation_alpha = BlendEquation::add;
@@ -156,7 +163,10 @@ struct RenderState {
     bool depth_write = true;  // glDepthMask; nothing is written with the depth test off
     PolygonOffset polygon_offset;
 
-    BlendState blend;                     // of the one colour target
+    BlendState blend;                     // every colour target's, unless target_blend[i] is set
+    // glEnablei(GL_BLEND, i), glBlendFuncSeparatei(i, ...), glBlendEquationSeparatei(i, ...),
+    // glColorMaski(i, ...): target i's own state in place of `blend` (blend_state_of).
+    std::array<std::optional<BlendState>, kMaxColorTargets> target_blend{};
     glm::vec4 blend_constant{0.0f};       // glBlendColor
 
     // Multisampled framebuffers only (GL 4.6 §14.3.1: with one sample, neither has any effect).
@@ -185,6 +195,12 @@ struct RenderState {
     // does not depend on it.
     int threads = 0;
 };
+
+// The blending and write mask colour target `target` (0 <= target < kMaxColorTargets) is drawn with.
+inline const BlendState& blend_state_of(const RenderState& state, int target) {
+    const std::optional<BlendState>& own = state.target_blend[static_cast<std::size_t>(target)];
+    return own ? *own : state.blend;
+}
 
 // Whether RenderState::min_sample_shading `v` makes a draw on `samples` samples shade per
 // sample: ceil(clamp(v, 0, 1) · samples) > 1 (NaN: no; validate_render_state rejects it).

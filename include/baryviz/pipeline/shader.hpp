@@ -52,6 +52,22 @@
 // before the shader, also for the fragments it then discards, and the depth it writes (if any)
 // is ignored (GL 4.6 §15.2.4). Both traits: fragment_ops.hpp, "When the tests run".
 //
+// A fragment shader with several outputs (GLSL's `layout(location = i) out`, multiple render
+// targets) declares them as a FragmentOutputs tuple and takes it in place of the colour:
+//
+//   struct MyGBufferShader {
+//       using Outputs = FragmentOutputs<glm::vec4, glm::vec4, glm::uvec4>;  // locations 0, 1, 2
+//       FragmentResult operator()(const Fragment<V>& in, Outputs& out) const;  // std::get<2>(out) = id
+//   };
+//
+// Output i goes to the framebuffer's colour target i (framebuffer.hpp); an output without a
+// target is dropped, a target without an output keeps its value (GL leaves it undefined). A
+// glm::vec4 output (GLSL `out vec4`) is for a float or unorm target, a glm::uvec4 (`out uvec4`)
+// for an integer one; the other pairing is an InputError at the draw (GL: undefined). Outputs
+// start as zeros. The other traits and parameters (writes_depth, writes_sample_mask) combine
+// with it as with the single colour. alpha-to-coverage reads output 0's alpha (a uvec4 output 0:
+// no samples removed).
+//
 // Varyings come in three blocks, one per GLSL interpolation qualifier:
 //   * `smooth`        -- perspective-correct (GLSL's default);
 //   * `noperspective` -- linear in window space;
@@ -60,11 +76,14 @@
 // `smooth` and `noperspective` blocks must be trivially copyable structs made only of floats
 // (float, glm::vecN, glm::matN, arrays of them); they are interpolated component by component.
 // `flat` may be any trivially copyable type. Use `None` for an unused block.
+#include "baryviz/pipeline/render_state.hpp"
+
 #include <array>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <cstring>
+#include <tuple>
 #include <type_traits>
 #include <vector>
 
@@ -106,6 +125,66 @@ struct ShaderVertex {
 // `discard` statement (nothing is written, neither colour nor depth). An enum, not a bool,
 // because renderers disagree on what `false` means: "not kept" or "no discard flag".
 enum class FragmentResult : std::uint8_t { keep, discard };
+
+// A fragment shader's outputs, location 0 first (the header comment): 1 to kMaxColorTargets of
+// glm::vec4 and glm::uvec4.
+template <class... Outputs>
+using FragmentOutputs = std::tuple<Outputs...>;
+
+template <class T>
+concept FragmentOutputValue = std::same_as<T, glm::vec4> || std::same_as<T, glm::uvec4>;
+
+namespace detail {
+template <class T>
+struct is_fragment_outputs : std::false_type {};
+template <class... T>
+struct is_fragment_outputs<std::tuple<T...>>
+    : std::bool_constant<(sizeof...(T) >= 1 && sizeof...(T) <= static_cast<std::size_t>(kMaxColorTargets) &&
+                          (FragmentOutputValue<T> && ...))> {};
+}  // namespace detail
+
+// What fragment shader FS writes its colour into: its Outputs (which must be a FragmentOutputs of
+// glm::vec4 and glm::uvec4), or the one glm::vec4 of a shader that declares none.
+template <class FS>
+struct fragment_color {
+    using type = glm::vec4;
+};
+template <class FS>
+    requires requires { typename FS::Outputs; }
+struct fragment_color<FS> {
+    static_assert(detail::is_fragment_outputs<typename FS::Outputs>::value,
+                  "a fragment shader's Outputs is a FragmentOutputs of 1 to 8 glm::vec4 / glm::uvec4");
+    using type = typename FS::Outputs;
+};
+template <class FS>
+using fragment_color_t = typename fragment_color<FS>::type;
+
+// Whether the shader writes several outputs (declares Outputs).
+template <class FS>
+constexpr bool fragment_shader_has_outputs() {
+    return !std::is_same_v<fragment_color_t<FS>, glm::vec4>;
+}
+
+// The value a shader's colour or outputs start as: zeros.
+template <class FS>
+fragment_color_t<FS> initial_fragment_color() {
+    if constexpr (fragment_shader_has_outputs<FS>()) {
+        return fragment_color_t<FS>{};
+    } else {
+        return glm::vec4(0.0f);
+    }
+}
+
+// The alpha alpha-to-coverage reads (the header comment).
+inline float coverage_alpha(const glm::vec4& color) { return color.a; }
+template <class First, class... Rest>
+float coverage_alpha(const std::tuple<First, Rest...>& outputs) {
+    if constexpr (std::is_same_v<First, glm::vec4>) {
+        return std::get<0>(outputs).a;
+    } else {
+        return 1.0f;
+    }
+}
 
 // What a fragment shader receives for one fragment (GLSL's built-in inputs plus the varyings).
 // Fragments are shaded in 2×2 quads; `quad` points at the four fragments of this one's quad
@@ -413,21 +492,21 @@ constexpr bool fragment_shader_writes_sample_mask() {
 // rejected, not reinterpreted. One that declares writes_depth takes the depth as a third
 // parameter, `float&`; one that does not, only the fragment and the colour.
 template <class FS, class Vertex>
-concept ColorOnlyFragmentStage = requires(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color) {
+concept ColorOnlyFragmentStage = requires(const FS& fs, const Fragment<Vertex>& f, fragment_color_t<FS>& color) {
     { fs(f, color) } -> std::same_as<FragmentResult>;  // return FragmentResult::keep or ::discard, not a bool
 };
 template <class FS, class Vertex>
 concept DepthWritingFragmentStage =
-    requires(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color, float& frag_depth) {
+    requires(const FS& fs, const Fragment<Vertex>& f, fragment_color_t<FS>& color, float& frag_depth) {
         { fs(f, color, frag_depth) } -> std::same_as<FragmentResult>;
     };
 template <class FS, class Vertex>
-concept MaskWritingFragmentStage = requires(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color, std::uint32_t& mask) {
+concept MaskWritingFragmentStage = requires(const FS& fs, const Fragment<Vertex>& f, fragment_color_t<FS>& color, std::uint32_t& mask) {
     { fs(f, color, mask) } -> std::same_as<FragmentResult>;
 };
 template <class FS, class Vertex>
 concept DepthAndMaskWritingFragmentStage =
-    requires(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color, float& frag_depth, std::uint32_t& mask) {
+    requires(const FS& fs, const Fragment<Vertex>& f, fragment_color_t<FS>& color, float& frag_depth, std::uint32_t& mask) {
         { fs(f, color, frag_depth, mask) } -> std::same_as<FragmentResult>;
     };
 template <class FS, class Vertex>
@@ -442,8 +521,8 @@ concept FragmentStage =
 // Runs fragment shader `fs` on `f`: `frag_depth` (gl_FragCoord.z on entry) is passed to a shader
 // that writes depth and left alone for any other; `sample_mask` (all ones on entry) to one that
 // writes gl_SampleMask.
-template <class FS, class Vertex>
-FragmentResult run_fragment_shader(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color, float& frag_depth,
+template <class FS, class Vertex, class Color>
+FragmentResult run_fragment_shader(const FS& fs, const Fragment<Vertex>& f, Color& color, float& frag_depth,
                                    std::uint32_t& sample_mask) {
     if constexpr (fragment_shader_writes_sample_mask<FS>()) {
         if constexpr (fragment_shader_writes_depth<FS>()) {
@@ -463,8 +542,8 @@ FragmentResult run_fragment_shader(const FS& fs, const Fragment<Vertex>& f, glm:
 }
 // The same where no sample mask counts (single-sample targets, points and lines): a shader that
 // writes one gets a mask it writes into and that is then ignored.
-template <class FS, class Vertex>
-FragmentResult run_fragment_shader(const FS& fs, const Fragment<Vertex>& f, glm::vec4& color, float& frag_depth) {
+template <class FS, class Vertex, class Color>
+FragmentResult run_fragment_shader(const FS& fs, const Fragment<Vertex>& f, Color& color, float& frag_depth) {
     if constexpr (fragment_shader_writes_sample_mask<FS>()) {
         std::uint32_t ignored = ~0u;
         return run_fragment_shader(fs, f, color, frag_depth, ignored);

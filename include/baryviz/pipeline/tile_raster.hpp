@@ -88,9 +88,9 @@ float sample_depth(const SetupTriangle<V>& t, double lambda1, double lambda2) {
 
 // The single-sample path's call of the fragment shader: always inlined, and flattened (the
 // shader inlined into it, with everything it calls). See shade_quad for why.
-template <class FS, class V>
+template <class FS, class V, class Color>
 [[gnu::always_inline, gnu::flatten]] inline FragmentResult run_fragment_shader_inlined(const FS& fs, const Fragment<V>& f,
-                                                                                      glm::vec4& color, float& frag_depth) {
+                                                                                      Color& color, float& frag_depth) {
     return run_fragment_shader(fs, f, color, frag_depth);
 }
 
@@ -182,7 +182,7 @@ template <bool General, class V, class FS>
     for (int lane = 0; lane < kQuadLanes; ++lane) {
         if (!(passed & lane_bit(lane))) continue;
         const Fragment<V>& f = quad[lane];
-        glm::vec4 color(0.0f);
+        fragment_color_t<FS> color = initial_fragment_color<FS>();
         // gl_FragDepth, starting as gl_FragCoord.z; it counts only with late tests.
         float frag_depth = fragment_shader_writes_depth<FS>() ? f.frag_coord.z : 0.0f;
         const FragmentResult verdict = run_fragment_shader_inlined(fs, f, color, frag_depth);
@@ -378,12 +378,12 @@ template <class V, class FS>
     if (shaded == 0) return;
     // The tests (when late) and writes of lane `lane`'s samples in `write`, with the shader's
     // verdict, colour and depth.
-    const auto finish = [&](int lane, std::uint32_t write, FragmentResult verdict, const glm::vec4& color,
+    const auto finish = [&](int lane, std::uint32_t write, FragmentResult verdict, const fragment_color_t<FS>& color,
                             float frag_depth, std::uint32_t sample_mask) {
         const int px = x + lane_dx(lane), py = y + lane_dy(lane);
         std::uint32_t keep = write;
         if constexpr (fragment_shader_writes_sample_mask<FS>()) keep &= sample_mask;
-        if (ms.alpha_to_coverage) keep &= alpha_to_coverage_mask(color.a, so.count);
+        if (ms.alpha_to_coverage) keep &= alpha_to_coverage_mask(coverage_alpha(color), so.count);
         for (int s = 0; s < so.count; ++s) {
             if (!(write & (1u << s))) continue;
             if (verdict == FragmentResult::discard || !(keep & (1u << s))) {
@@ -450,7 +450,7 @@ template <class V, class FS>
         for (int lane = 0; lane < kQuadLanes; ++lane) {
             if (runs[lane] == 0) continue;
             const Fragment<V>& f = quad[lane];
-            glm::vec4 color(0.0f);
+            fragment_color_t<FS> color = initial_fragment_color<FS>();
             float frag_depth = fragment_shader_writes_depth<FS>() ? f.frag_coord.z : 0.0f;
             std::uint32_t sample_mask = ~0u;
             // ONE call site of the shader in this function (the per-pixel and per-sample
