@@ -33,13 +33,13 @@ Framebuffer::Framebuffer(int width, int height, ColorFormat format, const Sample
 
 Framebuffer::Framebuffer(int width, int height, const FramebufferLayout& layout)
     : width_(width), height_(height), depth_format_(layout.depth) {
-    if (layout.pattern.count != 0) {
-        if (layout.samples != 0 && layout.samples != layout.pattern.count) {
+    if (layout.pattern) {
+        if (layout.samples != 0 && layout.samples != layout.pattern->count) {
             throw InputError("framebuffer layout: " + std::to_string(layout.samples) + " samples but a pattern of " +
-                             std::to_string(layout.pattern.count));
+                             std::to_string(layout.pattern->count));
         }
-        validate_sample_pattern(layout.pattern);
-        pattern_ = layout.pattern;
+        validate_sample_pattern(*layout.pattern);
+        pattern_ = *layout.pattern;
         multisampled_ = true;
     } else if (layout.samples != 0) {
         pattern_ = standard_sample_pattern(layout.samples);

@@ -79,6 +79,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <optional>
 #include <vector>
 
 #if defined(__SSE2__)
@@ -135,12 +136,12 @@ inline float depth24_value(float z) { return depth24_to_float(depth24_from_float
 // What a framebuffer holds (the FramebufferLayout constructor): its colour targets' formats in
 // location order (1 to kMaxColorTargets of them), its depth format, and its samples -- 0 for a
 // single-sample framebuffer, else 1, 2, 4, 8 or 16 at the standard positions, or the positions
-// of `pattern` when it has a count (then `samples` must be 0 or that count).
+// of `pattern` when it is set (then `samples` must be 0 or its count).
 struct FramebufferLayout {
     std::vector<ColorFormat> color{ColorFormat::rgba8};
     DepthFormat depth = DepthFormat::depth32f_stencil8;
     int samples = 0;
-    SamplePattern pattern{};  // count 0: the standard positions
+    std::optional<SamplePattern> pattern;  // unset: the standard positions
 };
 
 class Framebuffer {
