@@ -6,6 +6,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -151,6 +152,29 @@ void apply_render_state(const RenderState& s) {
     glBlendColor(s.blend_constant.r, s.blend_constant.g, s.blend_constant.b, s.blend_constant.a);
     glColorMask(b.write_mask.r ? GL_TRUE : GL_FALSE, b.write_mask.g ? GL_TRUE : GL_FALSE,
                 b.write_mask.b ? GL_TRUE : GL_FALSE, b.write_mask.a ? GL_TRUE : GL_FALSE);
+    // Per-target state (RenderState::target_blend): after the non-indexed calls above, which set
+    // every draw buffer, the indexed ones for each target with its own entry (glEnablei and
+    // glColorMaski: GL 3.0; glBlendEquationSeparatei and glBlendFuncSeparatei: GL 4.0, §17.3.6).
+    for (int i = 0; i < kMaxColorTargets; ++i) {
+        const std::optional<BlendState>& own = s.target_blend[static_cast<std::size_t>(i)];
+        if (!own) continue;
+        if (epoxy_gl_version() < 40) {
+            throw InputError("per-target blending needs OpenGL 4.0 (glBlendFuncSeparatei), the context has " +
+                             std::to_string(epoxy_gl_version()));
+        }
+        const GLuint buffer = static_cast<GLuint>(i);
+        if (own->enabled) {
+            glEnablei(GL_BLEND, buffer);
+        } else {
+            glDisablei(GL_BLEND, buffer);
+        }
+        glBlendEquationSeparatei(buffer, gl_blend_equation(own->equation_rgb), gl_blend_equation(own->equation_alpha));
+        glBlendFuncSeparatei(buffer, gl_blend_factor(own->src_rgb), gl_blend_factor(own->dst_rgb),
+                             gl_blend_factor(own->src_alpha), gl_blend_factor(own->dst_alpha));
+        const ColorMask& m = own->write_mask;
+        glColorMaski(buffer, m.r ? GL_TRUE : GL_FALSE, m.g ? GL_TRUE : GL_FALSE, m.b ? GL_TRUE : GL_FALSE,
+                     m.a ? GL_TRUE : GL_FALSE);
+    }
     // Multisample shading state (render_state.hpp): alpha-to-coverage and glMinSampleShading (GL
     // 4.0); both act only on a multisampled target, as the reference's.
     if (s.alpha_to_coverage) {

@@ -42,7 +42,9 @@ struct VertexAttribute {
 // glStencilFuncSeparate, glStencilMaskSeparate and glStencilOpSeparate for GL_FRONT and GL_BACK,
 // glDepthFunc (all eight) or GL_DEPTH_TEST off, glDepthMask, GL_POLYGON_OFFSET_FILL +
 // glPolygonOffset, GL_BLEND + glBlendEquationSeparate + glBlendFuncSeparate, glBlendColor and
-// glColorMask; and what the reference always does: glProvokingVertex(GL_LAST_VERTEX_CONVENTION),
+// glColorMask for every draw buffer, then, for each target i with a RenderState::target_blend[i],
+// glEnablei/glDisablei(GL_BLEND, i), glBlendEquationSeparatei, glBlendFuncSeparatei and
+// glColorMaski (GL 4.6 §17.3.6, §17.4.2; InputError on a context older than GL 4.0); and what the reference always does: glProvokingVertex(GL_LAST_VERTEX_CONVENTION),
 // dithering, multisampling and sRGB conversion off. subpixel_bits, tile_size and threads have no GL
 // counterpart (the GPU snaps to its own GL_SUBPIXEL_BITS: see GlInfo).
 void apply_render_state(const RenderState& state);
