@@ -347,15 +347,19 @@ struct SampleSite {
 // so the default state pays no extra branch per fragment, and there is one instantiation of the
 // raster stage per shader (a second one, a template parameter per colour path, made GCC stop
 // inlining the phong shader into shade_quad: +2.1% instructions at the defaults, measured).
-// Any other target format, and a depth24_stencil8 buffer (whose depth is converted,
-// depth24_value), take the general write too.
-enum class FragmentWrite : std::uint8_t { rgba8, rgba32f, general };
+// other: any other target format, or a depth24_stencil8 buffer (whose depth is converted,
+// depth24_value), written by an out-of-line function on the general raster path only
+// (FragmentOps::general), so that neither weighs on the default path's code (FragmentOps::
+// write_default).
+enum class FragmentWrite : std::uint8_t { rgba8, rgba32f, general, other };
 
 inline FragmentWrite fragment_write(const RenderState& state, ColorFormat format, DepthFormat depth = DepthFormat::depth32f_stencil8) {
+    if (depth == DepthFormat::depth24_stencil8 || (format != ColorFormat::rgba8 && format != ColorFormat::rgba32f)) {
+        return FragmentWrite::other;
+    }
     const BlendState& b = blend_state_of(state, 0);
-    if (b.enabled || !b.write_mask.all() || depth == DepthFormat::depth24_stencil8) return FragmentWrite::general;
-    if (format == ColorFormat::rgba8) return FragmentWrite::rgba8;
-    return format == ColorFormat::rgba32f ? FragmentWrite::rgba32f : FragmentWrite::general;
+    if (b.enabled || !b.write_mask.all()) return FragmentWrite::general;
+    return format == ColorFormat::rgba8 ? FragmentWrite::rgba8 : FragmentWrite::rgba32f;
 }
 
 // InputError when fragment shader FS's outputs do not fit `fb`'s targets: output i, when the
@@ -394,7 +398,8 @@ public:
           depth24_write_(state.depth_test != DepthTest::off && state.depth_write && depth24_),
           stencil_(state.stencil.enabled && fb.has_stencil_buffer()),
           timing_(test_timing(state, shader)),
-          general_(stencil_ || timing_ == TestTiming::late || depth24_),
+          general_(stencil_ || timing_ == TestTiming::late ||
+                   fragment_write(state, fb.format(), fb.depth_format()) == FragmentWrite::other),
           write_(fragment_write(state, fb.format(), fb.depth_format())),
           blend_(blend_state_of(state, 0)),
           constant_(state.blend_constant),
@@ -410,8 +415,9 @@ public:
 
     // When the tests run for this draw (see the header comment).
     TestTiming timing() const { return timing_; }
-    // Whether the draw needs the general raster path (tile_raster.hpp): the stencil test is on
-    // or the tests run late. Otherwise only the depth test (or none) runs, early.
+    // Whether the draw needs the general raster path (tile_raster.hpp): the stencil test is on,
+    // the tests run late, or the formats need FragmentWrite::other. Otherwise only the depth test
+    // (or none) runs, early.
     bool general() const { return general_; }
     // Whether the depth test is on. Off the general path, the tests run early exactly when it is.
     bool depth_test_enabled() const { return depth_test_ != DepthTest::off; }
@@ -450,6 +456,21 @@ public:
 
     // The depth and colour writes of a fragment that passed the tests and that the shader kept.
     void write(const FragmentSite& s, const glm::vec4& color) {
+        if (write_ == FragmentWrite::other) [[unlikely]] {
+            write_other(s, color);
+            return;
+        }
+        write_default(s, color);
+    }
+    template <class... T>
+    void write_default(const FragmentSite& s, const std::tuple<T...>& outputs) {
+        write(s, outputs);
+    }
+    // write() off the general path (!general()), where FragmentWrite::other never is: the
+    // default raster instance calls this one, so that the other formats' code is not in it
+    // (callgrind, phong icosphere:2 at 1024², 1 thread: their call inside it cost shade_quad
+    // +1.2% to +3.5% instructions, register allocation; without it, as before).
+    void write_default(const FragmentSite& s, const glm::vec4& color) {
         if (depth_write_) fb_.set_depth(s.x, s.y, s.z);
         if (write_ == FragmentWrite::rgba8) {
             unorm8x4_from_float(color, fb_.rgba8_at(s.x, s.y));
@@ -572,6 +593,14 @@ private:
     // Inlined: an out-of-line call in shade_quad's loop made GCC keep fewer values in registers
     // (+1.6% instructions at the defaults, measured); inlined, the cold branch costs +0.3%.
     [[gnu::always_inline]] inline void write_general(const FragmentSite& s, const glm::vec4& color) {
+        if (fb_.format() == ColorFormat::rgba8) {
+            write_general_rgba8(fb_.rgba8_at(s.x, s.y), color);
+        } else {
+            write_general_rgba32f(fb_.rgba32f_at(s.x, s.y), color);
+        }
+    }
+    // FragmentWrite::other: the 24-bit depth, then target 0 in any format.
+    [[gnu::noinline, gnu::cold]] void write_other(const FragmentSite& s, const glm::vec4& color) {
         if (depth24_write_) fb_.set_depth(s.x, s.y, depth24_value(s.z));
         if (fb_.format() == ColorFormat::rgba8) {
             write_general_rgba8(fb_.rgba8_at(s.x, s.y), color);

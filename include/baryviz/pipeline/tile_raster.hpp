@@ -204,7 +204,7 @@ template <bool General, class V, class FS>
             }
         } else {
             if (verdict == FragmentResult::discard) continue;
-            ops.write({px, py, f.frag_coord.z, front()}, color);
+            ops.write_default({px, py, f.frag_coord.z, front()}, color);
         }
     }
 }
