@@ -95,7 +95,7 @@ RenderOutputs render_outputs(const ArgParser& p) {
         }
     }
     if (!o.through_render_image() && p.get("--backend") != "cpu") {
-        throw InputError("--target rgba32f and --depth-out need --backend cpu (the OpenGL backend reads back 8 bits)");
+        throw InputError("--target other than rgba8 and --depth-out need --backend cpu (the OpenGL backend reads back 8 bits)");
     }
     return o;
 }
@@ -129,10 +129,20 @@ RenderColorOutput render_color_output(const ArgParser& p) {
     }
     if (p.has("--target")) {
         const std::string target = p.get("--target");
-        if (target != "rgba8" && target != "rgba32f") {
-            throw InputError("--target: expected rgba8 or rgba32f, got '" + target + "'");
+        // The float and unorm formats (color_target.hpp); the modes write colours, so an integer
+        // target, which takes uvec4 outputs, is not among them.
+        static constexpr ColorFormat kTargets[] = {ColorFormat::rgba8, ColorFormat::rgba32f, ColorFormat::rgba16f,
+                                                   ColorFormat::rg32f, ColorFormat::r32f,    ColorFormat::rg8,
+                                                   ColorFormat::r8};
+        const ColorFormat* found = nullptr;
+        for (const ColorFormat& f : kTargets) {
+            if (target == color_format_name(f)) found = &f;
         }
-        o.target = target == "rgba32f" ? ColorFormat::rgba32f : ColorFormat::rgba8;
+        if (!found) {
+            throw InputError("--target: expected rgba8, rgba32f, rgba16f, rg32f, r32f, rg8 or r8, got '" + target + "'" +
+                             (target == "r32ui" || target == "rgba32ui" ? " (integer targets take uvec4 outputs; the modes write colours)" : ""));
+        }
+        o.target = *found;
     } else {
         o.target = o.pfm ? ColorFormat::rgba32f : ColorFormat::rgba8;
     }
@@ -173,10 +183,12 @@ void add_render_options(ArgParser& p) {
     p.option("--mode", "MODE", "what to draw:" + mode_list(), "barycentric");
     p.option("-o", "OUT.png", "output image (written to a temporary file, then renamed)");
     p.option("--format", "png|pfm", "file format of -o; default: pfm for a name ending in .pfm, else png");
-    p.option("--target", "rgba8|rgba32f",
+    p.option("--target", "rgba8|rgba32f|rgba16f|rg32f|r32f|rg8|r8",
              "colour target: rgba8 (8 bits a channel, the reference's PNGs) or rgba32f (the fragment shaders' floats, "
              "unclamped; written as a PFM -- PF when every alpha is 1, else PF4 -- or, with --format png, as a 16-bit "
-             "PNG of the values clamped to [0,1]); default rgba32f with --format pfm, else rgba8");
+             "PNG of the values clamped to [0,1]); rgba16f (halves, rounded to nearest even), rg32f, r32f, rg8 and r8 are "
+             "read back as rgba32f is, missing channels as GL gives them (0, 0, 1 alpha); default rgba32f with --format "
+             "pfm, else rgba8");
     p.option("--depth-out", "FILE.pfm|FILE.png",
              "also write the depth buffer (window depth in [0,1], 1 where nothing was drawn): .pfm as a grey PFM (Pf, "
              "the exact floats), .png as a 16-bit grey PNG (depth x 65535, rounded); with --samples, sample 0's (as GL "
@@ -296,7 +308,7 @@ int run_render(int argc, char** argv) {
     const vis::MeshGeometry geometry = vis::build_mesh_geometry(mesh, threads);
     const vis::Scene scene = render_scene(p, mode, mesh, geometry);
     check_repeat_work(repeat, scene, mesh);
-    if (scene.colorbar && outputs.target == ColorFormat::rgba32f) {
+    if (scene.colorbar && outputs.target != ColorFormat::rgba8) {
         throw InputError("--colorbar needs --target rgba8 (the colour bar is drawn at 8 bits)");
     }
     // Every file is encoded before the first is written, so a failure leaves none.
@@ -326,7 +338,7 @@ int run_render(int argc, char** argv) {
                 depth_what = "16-bit grey PNG";
             }
         }
-        if (outputs.target == ColorFormat::rgba32f) {
+        if (outputs.target != ColorFormat::rgba8) {
             const ImageRGBA32F image = fb.read_rgba32f(scene.state.threads);
             width = image.width;
             height = image.height;

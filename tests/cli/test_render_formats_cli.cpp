@@ -6,12 +6,14 @@
 #include "baryviz/image/image_file.hpp"
 #include "baryviz/image/pfm.hpp"
 #include "baryviz/image/png.hpp"
+#include "baryviz/pipeline/color_target.hpp"
 #include "baryviz/vis/scene.hpp"
 
 #include <doctest/doctest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <iterator>
 
 using namespace baryviz::test;
@@ -161,4 +163,44 @@ TEST_CASE("render --format/--target/--depth-out: bad values are one-line errors,
         for (const auto& e : std::filesystem::directory_iterator(dir.path())) files += e.is_regular_file();
         CHECK(files == 0);
     }
+}
+
+TEST_CASE("render --target rgba16f, r32f, rg8: the rgba32f render's values in that format -- halves, one or two channels") {
+    ScratchDir dir("render-formats");
+    const std::string scene = kScene + "--mode gouraud --samples 4 ";
+    REQUIRE(run_baryviz(scene + "--target rgba32f -o " + quote(dir.file("f.pfm"))).status == 0);
+    const baryviz::ImageRGBA32F full = baryviz::read_pfm(dir.file("f.pfm"));
+    REQUIRE(run_baryviz(scene + "--target rgba16f -o " + quote(dir.file("h.pfm"))).status == 0);
+    REQUIRE(run_baryviz(scene + "--target r32f -o " + quote(dir.file("r.pfm"))).status == 0);
+    REQUIRE(run_baryviz(scene + "--target rg8 -o " + quote(dir.file("rg.pfm"))).status == 0);
+    const baryviz::ImageRGBA32F half = baryviz::read_pfm(dir.file("h.pfm"));
+    const baryviz::ImageRGBA32F red = baryviz::read_pfm(dir.file("r.pfm"));
+    const baryviz::ImageRGBA32F rg = baryviz::read_pfm(dir.file("rg.pfm"));
+    REQUIRE(half.pixels.size() == full.pixels.size());
+    std::size_t differing_halves = 0, rounded = 0, wrong_red = 0, wrong_rg = 0;
+    for (std::size_t i = 0; i < full.pixels.size(); ++i) {
+        const float v = full.pixels[i];
+        // Away from multisampled edges the resolve of the samples is the value of each; at an
+        // edge the half target averages halves, so compare pixels whose four samples agree:
+        // every interior pixel. Count both.
+        if (half.pixels[i] != baryviz::float_from_half(baryviz::half_from_float(v))) ++differing_halves;
+        if (half.pixels[i] != v) ++rounded;
+        const int channel = static_cast<int>(i % 4);
+        const float expected_red = channel == 0 ? v : channel == 3 ? 1.0f : 0.0f;
+        if (red.pixels[i] != expected_red) ++wrong_red;
+        const float expected_rg = channel < 2 ? static_cast<float>(baryviz::unorm8_from_float(v)) / 255.0f : channel == 3 ? 1.0f : 0.0f;
+        if (std::fabs(rg.pixels[i] - expected_rg) > 1.0f / 255.0f + 1e-6f) ++wrong_rg;
+    }
+    MESSAGE("rgba16f: ", rounded, " of ", full.pixels.size(), " channel values rounded, ", differing_halves,
+            " differ from the nearest half of the rgba32f value (edge pixels: the mean of halves)");
+    CHECK(rounded > 1000);                                   // the target really stores halves
+    CHECK(differing_halves * 20 < full.pixels.size());       // only resolved edge pixels differ
+    CHECK(wrong_red == 0);                                   // r32f: the same float resolve, one channel
+    // unorm8: within one step of the float resolve, except at an edge where a sample's value
+    // above 1 (the specular highlight) is clamped before the mean (2 of 6144 here).
+    CHECK(wrong_rg * 100 < full.pixels.size());
+    // An integer target is refused in one line.
+    const Run ids = run_baryviz(scene + "--target r32ui -o " + quote(dir.file("i.pfm")));
+    CHECK(ids.status != 0);
+    CHECK(contains(ids.output, "integer targets take uvec4 outputs"));
 }
