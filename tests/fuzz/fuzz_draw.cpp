@@ -102,6 +102,7 @@ float next_float(fuzz::ByteReader& in) {
 struct DrawCase {
     int width = 1, height = 1;
     ColorFormat format = ColorFormat::rgba8;
+    DepthFormat depth = DepthFormat::depth32f_stencil8;
     RenderState state;
     std::array<int, 3> tile_sizes{};
     std::vector<Vertex> vertices;
@@ -115,6 +116,13 @@ DrawCase decode_draw(fuzz::ByteReader& in) {
     c.height = 1 + in.byte() % 40;
     const std::uint8_t flags = in.byte();
     c.format = (flags & 1) ? ColorFormat::rgba32f : ColorFormat::rgba8;
+    if (flags & 128) {  // the other float and unorm formats and depth formats (framebuffer.hpp)
+        static constexpr ColorFormat kOther[] = {ColorFormat::rgba16f, ColorFormat::rg32f, ColorFormat::r32f,
+                                                 ColorFormat::rg8, ColorFormat::r8};
+        const std::uint8_t f = in.byte();
+        if (f & 8) c.format = kOther[(f & 7) % 5];
+        c.depth = static_cast<DepthFormat>((f >> 4) % 3);
+    }
     RenderState& s = c.state;
     s.viewport = {0, 0, c.width, c.height};
     if (flags & 2) {
@@ -170,7 +178,11 @@ struct Result {
 
 Result run(const DrawCase& c, int threads, int tile_size) {
     Result r;
-    Framebuffer fb(c.width, c.height, glm::vec4(0.25f, 0.5f, 0.75f, 1.0f), 1.0f, threads, c.format);
+    FramebufferLayout layout;
+    layout.color = {c.format};
+    layout.depth = c.depth;
+    Framebuffer fb(c.width, c.height, layout);
+    fb.clear(glm::vec4(0.25f, 0.5f, 0.75f, 1.0f), 1.0f, threads);
     RenderState state = c.state;
     state.threads = threads;
     state.tile_size = tile_size;

@@ -116,6 +116,13 @@ quad = (vtx((-1, -1, 0, 1), (1, 1, 0, 1)) + vtx((1, -1, 0, 1), (0, 1, 1, 1))
         + bytes([0, 0, 0, 12]) + small(1) * 4 + small(0.5) * 2 + small(0) + small(-1) + small(0.5) * 4)
 w('draw', 'state-w-near-zero.bin', bytes([31, 31, 1 | 4 | 8 | 16 | 32 | 64, 7, 1, 2, 2, 3, 20, 20]) + small(1) + small(2)
   + bytes([0, 0, 6, 7, 0, 1]) + small(0.5) * 4 + bytes([0b1011]) + bytes([1, 2, 3, 4]) + quad + bytes([0, 1, 2, 0, 2, 3, 1, 2, 3]))
+# triangle.bin with flag 128: the byte after the flags picks a colour format (bit 3 set: rgba16f,
+# rg32f, r32f, rg8, r8 by bits 0-2) and a depth format (bits 4-5: depth32f_stencil8,
+# depth24_stencil8, depth32f)
+triangle = bytes([23, 15, 4, 7, 0, 1, 0, 5, 7, 3]) + tri + bytes([0, 1, 2])
+for i, name in enumerate(['rgba16f', 'rg32f', 'r32f', 'rg8', 'r8']):
+    w('draw', 'format-%s-depth%d.bin' % (name, i % 3), triangle[:2] + bytes([triangle[2] | 128, 8 | i | ((i % 3) << 4)]) + triangle[3:])
+w('draw', 'depth24-rgba8.bin', triangle[:2] + bytes([triangle[2] | 128, 1 << 4]) + triangle[3:])
 # NaN and huge coordinates, an out-of-range index (255) in a second triangle
 w('draw', 'nan-huge.bin', bytes([9, 9, 4 | 2, 250, 250, 20, 20, 3, 2, 1, 0, 1, 2, 3])
   + bytes([24, 20, 96, 128]) + small(1) * 4 + bytes([18, 22, 96, 128]) + small(1) * 4 + bytes([30, 31, 12, 13]) + small(0) * 4
