@@ -5,6 +5,7 @@
 #include "state_scenes.hpp"
 
 #include "baryviz/pipeline/color_target.hpp"
+#include "baryviz/pipeline/draw_primitives.hpp"
 #include "baryviz/util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -456,5 +457,29 @@ TEST_CASE("render targets: eight targets are bit-identical over 1, 2 and 7 threa
                 CHECK(now_ids == first_ids);
             }
         }
+    }
+}
+
+TEST_CASE("render targets: points and lines write every output too, single-sample and at 4 samples") {
+    for (const int samples : {0, 4}) {
+        CAPTURE(samples);
+        FramebufferLayout layout;
+        layout.color = {ColorFormat::rgba32f, ColorFormat::rg32f, ColorFormat::rgba32ui};
+        layout.samples = samples;
+        Framebuffer fb(kSide, kSide, layout);
+        RenderState state = full_state(kSide, kSide);
+        const std::vector<glm::vec3> v = {{2.5f, 2.5f, 0.5f}, {0.0f, 6.5f, 0.5f}, {8.0f, 6.5f, 0.5f}};
+        const WindowSpaceVertexShader vs{static_cast<float>(kSide), static_cast<float>(kSide)};
+        const TwoColorsAndId fs{glm::vec4(0.5f), glm::vec4(-1.0f, 2.0f, 0.0f, 0.0f), 30u};
+        draw_arrays(fb, state, vs, fs, std::span<const glm::vec3>(v), PrimitiveTopology::points, 0, 1);
+        draw_arrays(fb, state, vs, fs, std::span<const glm::vec3>(v), PrimitiveTopology::lines, 1, 2);
+        // The point is pixel (2, 2) (PNG row 5), the line row 6 (PNG row 1).
+        for (const std::pair<int, int> at : {std::pair{2, 5}, std::pair{4, 1}}) {
+            const int x = at.first, row = at.second;  // (no structured binding: Clang 14's doctest captures)
+            CHECK(pixel(fb.read_target_rgba32f(0), x, row) == glm::vec4(0.5f));
+            CHECK(pixel(fb.read_target_rgba32f(1), x, row) == glm::vec4(-1.0f, 2.0f, 0.0f, 1.0f));
+            CHECK(fb.read_target_uint(2)[static_cast<std::size_t>(row * kSide + x)] == glm::uvec4(30u, 31u, 32u, 33u));
+        }
+        CHECK(fb.read_target_uint(2)[0] == glm::uvec4(0u, 0u, 0u, 0u));  // cleared by clear(): 0
     }
 }
