@@ -85,7 +85,7 @@ void Framebuffer::allocate(const std::vector<ColorFormat>& formats, const glm::v
 void Framebuffer::clear(const glm::vec4& color, float depth, std::uint8_t stencil, int threads) {
     stencil_clear_ = stencil;
     const bool has_stencil = !stencil_.empty();
-    const float stored_depth = depth_format_ == DepthFormat::depth24_stencil8 ? depth24_value(depth) : depth;
+    const float stored_depth = depth_format_ == DepthFormat::depth24_stencil8 ? depth24_clear_value(depth) : depth;
     // Rows in parallel: each row is written by one thread, so the result cannot depend on them.
     // Row r of the planes is row r mod height of sample plane r / height: sample planes are
     // consecutive, so index(0, r) is its start.

@@ -19,9 +19,11 @@
 //   * rgba16f: rounded TOWARD ZERO (finite values beyond 65504 become 65504; the reference:
 //     nearest even, 65520 and up to infinity): 1 half ulp wherever they differ;
 //   * float blending "over" on an r32f target: fma(S − D, a, D) (rgba32f: as the reference);
-//   * depth24_stencil8: the clear depth converted in double, round(z · (2^24 − 1)) (the reference:
-//     as a fragment's depth, 1 step apart on 6 of 64 values); polygon offset's r is 2^-23 (the
-//     reference: 2^-24; on depth32f_stencil8 both use 2^(e − 23)).
+//   * depth24_stencil8: the clear depth converted in double, round(z · (2^24 − 1)), and polygon
+//     offset's r = 2^-23 -- both measured here first, now the reference's too (framebuffer.hpp,
+//     depth24_clear_value; primitive.hpp), so the clear is exact and the offset within 1 step
+//     (the sum z + o is rounded once in each, to a different type); on depth32f_stencil8 both use
+//     2^(e − 23).
 // Everything else here is bit-exact: 32-bit float targets (NaN, infinities, denormals, huge
 // values), integer targets, eight mixed targets, depth24 values and all eight depth functions at
 // close depths, depth32f with the stencil test on, 4x MSAA samples of r32ui and rgba8 targets.
@@ -797,7 +799,7 @@ TEST_CASE("render targets: depth24_stencil8 read-back and every depth function a
     }
     {
         // The clear depth: llvmpipe converts it in double (Mesa's util_pack_z: z · (2^24 − 1)
-        // rounded), the reference as a fragment's depth (fl(z · (2^24 − 1)) to nearest even).
+        // rounded), and so does the reference (depth24_clear_value).
         std::mt19937 crng(25);
         std::uniform_real_distribution<float> unit(0.0f, 1.0f);
         long compared = 0, differing = 0, not_double = 0, max_dk = 0;
@@ -815,7 +817,7 @@ TEST_CASE("render targets: depth24_stencil8 read-back and every depth function a
                                                  << " differing by at most " << max_dk << " of 2^24 - 1; llvmpipe is not round(double(z) * (2^24 - 1)) on "
                                                  << not_double);
         CHECK(not_double == 0);
-        CHECK(max_dk <= 1);
+        CHECK(differing == 0);
     }
     for (const DepthTest f : kAllDepthFunctions) {
         const std::string function = depth_name(f);
@@ -875,9 +877,8 @@ TEST_CASE("render targets: polygon offset units on constant-depth triangles -- l
                                  ka = std::round(static_cast<double>(ref.pixels[i]) * 16777215.0);
                     model_misses += kb == k_model ? 0 : 1;
                     model_dk = std::max(model_dk, std::fabs(kb - k_model));
-                    // Unclamped cells: the reference's offset is units · 2^-24, so they differ
-                    // by about |units| steps of 1 / (2^24 - 1), plus the conversions' 1.
-                    if (o > 0.0f && o < 1.0f) max_dk = std::max(max_dk, std::fabs(ka - kb) - std::fabs(u));
+                    // The reference's offset is units · 2^-23 too (primitive.hpp).
+                    max_dk = std::max(max_dk, std::fabs(ka - kb));
                     const double implied = (kb - std::round(static_cast<double>(depth24_value(z)) * 16777215.0)) / 16777215.0 / u;
                     if (std::fabs(u) >= 1000.0f && o < 1.0f) {
                         r_min = std::min(r_min, implied);
@@ -899,14 +900,14 @@ TEST_CASE("render targets: polygon offset units on constant-depth triangles -- l
         if (d24) {
             MESSAGE(describe("depth24_stencil8 polygon offset units", total)
                     << "; llvmpipe's implied r over |units| >= 1000: " << r_min << " .. " << r_max << " (2^-23 = " << 0x1p-23
-                    << "); the 2^-23 model off on " << model_misses << " cells, by at most " << model_dk << " step; reference - llvmpipe beyond |units|: " << max_dk
+                    << "); the 2^-23 model off on " << model_misses << " cells, by at most " << model_dk << " step; reference vs llvmpipe at most " << max_dk
                     << " steps");
             // llvmpipe: r = 2^-23 on a 24-bit buffer (its sum and conversion rounded its own way:
             // within one step of the model's)
             CHECK(model_dk <= 1.0);
             CHECK(r_min > 0x1p-23 * 0.999);
             CHECK(r_max < 0x1p-23 * 1.001);
-            CHECK(max_dk <= 1.0);          // the reference's 2^-24 (primitive.hpp): half of it
+            CHECK(max_dk <= 1.0);          // the reference: r = 2^-23 (primitive.hpp)
         } else {
             MESSAGE(describe("depth32f_stencil8 polygon offset units", total)
                     << "; llvmpipe's offset / (units · 2^(e - 23)) over |units| >= 1000: " << r_min << " .. " << r_max);

@@ -323,7 +323,7 @@ TEST_CASE("render targets: the default layout draws what Framebuffer(width, heig
     CHECK(plain.read_depth().pixels == laid_out.read_depth().pixels);
 }
 
-TEST_CASE("depth24_stencil8: depths are tested and stored as 24-bit values, polygon offset's r is 2^-24") {
+TEST_CASE("depth24_stencil8: depths are tested and stored as 24-bit values, polygon offset's r is 2^-23") {
     RenderState state = full_state(kSide, kSide);
     FramebufferLayout d24;
     d24.color = {ColorFormat::rgba32f};
@@ -352,17 +352,20 @@ TEST_CASE("depth24_stencil8: depths are tested and stored as 24-bit values, poly
             CHECK(stored == z1);
         }
     }
-    // Polygon offset units = 3 on a constant-depth rectangle: three 24-bit steps.
+    // Polygon offset units = 3 on a constant-depth rectangle: 3 · 2^-23, six 24-bit steps.
     Framebuffer fb(kSide, kSide, d24);
     state.depth_test = DepthTest::always;
     state.polygon_offset = PolygonOffset{true, 0.0f, 3.0f};
     draw_window(fb, state, full_screen_pair(kSide, kSide, 0.5f), ConstantColor{glm::vec4(1.0f)});
-    CHECK(fb.read_depth().at(2, 2)[0] == depth24_to_float(depth24_from_float(0.5f + 3.0f * 0x1p-24f)));
-    // The clear depth is converted too: 1 is 2^24 − 1, 0.3 its nearest 24-bit value.
+    CHECK(fb.read_depth().at(2, 2)[0] == depth24_to_float(depth24_from_float(0.5f + 3.0f * 0x1p-23f)));
+    CHECK(depth24_from_float(fb.read_depth().at(2, 2)[0]) == 8388613u);  // 8388607.5 + 5.9999996 = 8388613.4999996, to nearest
+    // The clear depth is converted too, in double: 1 is 2^24 − 1, 0.3 the nearest 24-bit value to
+    // 0.3f · (2^24 − 1) = 5033164.6 (5033165).
     Framebuffer cleared(kSide, kSide, d24);
     CHECK(cleared.read_depth().at(0, 0)[0] == 1.0f);
     cleared.clear(glm::vec4(0.0f), 0.3f);
-    CHECK(cleared.read_depth().at(0, 0)[0] == depth24_value(0.3f));
+    CHECK(cleared.read_depth().at(0, 0)[0] == depth24_to_float(5033165u));
+    CHECK(cleared.read_depth().at(0, 0)[0] == depth24_clear_value(0.3f));
     CHECK(cleared.read_depth().at(0, 0)[0] != 0.3f);
 }
 

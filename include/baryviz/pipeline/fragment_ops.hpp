@@ -83,7 +83,9 @@
 // rounding only: MIN and MAX 0; factor groups ONE, ZERO and ONE_MINUS_DST_ALPHA at most 1; every
 // other factor, and so ADD, SUBTRACT and REVERSE_SUBTRACT, at most 2 of 255 per channel (both
 // products rounded the other way); about 40% of blended pixels differ by 1 somewhere. So the GL
-// tests allow 2 on blended pixels. Scissor, the eight depth functions, the depth mask, the write
+// tests allow 2 on blended pixels (3 in tests/gl/test_render_targets_vs_reference.cpp, whose
+// sources on a 1/256 grid with clamped negative channels reach 3; its header lists what llvmpipe
+// does with the other formats: rgba16f rounded toward zero, r32f "over" as fma(S − D, a, D)). Scissor, the eight depth functions, the depth mask, the write
 // masks with blending off and polygon offset of coplanar triangles are exact (0).
 //
 // Stencil and gl_FragDepth, what llvmpipe does (the same Mesa; measured by

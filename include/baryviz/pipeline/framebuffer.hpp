@@ -51,8 +51,9 @@
 //     stored; the buffer holds k as the float k · (1 / (2^24 − 1)) (the value glReadPixels of
 //     GL_DEPTH_COMPONENT as GL_FLOAT returns; Mesa's z24_unorm_to_z32_float), a one-to-one,
 //     order-keeping image of k, so every depth function compares what a 24-bit buffer compares.
-//     The clear depth is converted the same way. Polygon offset's r is 2^-24 on this buffer
-//     (primitive.hpp);
+//     The clear depth is converted in double, k = round(z · (2^24 − 1)) (depth24_clear_value:
+//     glClearDepth's conversion as llvmpipe does it, Mesa's util_pack_z; it differs from a
+//     fragment's by at most one step). Polygon offset's r is 2^-23 on this buffer (primitive.hpp);
 //   * depth32f: 32-bit float depth and NO stencil buffer: the stencil test then always passes
 //     and writes nothing (GL 4.6 §17.3.3, "if there is no stencil buffer"), read_stencil is an
 //     InputError.
@@ -132,6 +133,11 @@ inline std::uint32_t depth24_from_float(float z) {
 inline float depth24_to_float(std::uint32_t k) { return static_cast<float>(static_cast<double>(k) * (1.0 / 16777215.0)); }
 // What a depth24_stencil8 buffer tests and stores for depth z.
 inline float depth24_value(float z) { return depth24_to_float(depth24_from_float(z)); }
+// What it holds after a clear to depth z: round(z · (2^24 − 1)) in double, halves away from zero.
+inline float depth24_clear_value(float z) {
+    const double clamped = z > 0.0f ? (z < 1.0f ? static_cast<double>(z) : 1.0) : 0.0;
+    return depth24_to_float(static_cast<std::uint32_t>(clamped * 16777215.0 + 0.5));
+}
 
 // What a framebuffer holds (the FramebufferLayout constructor): its colour targets' formats in
 // location order (1 to kMaxColorTargets of them), its depth format, and its samples -- 0 for a

@@ -132,9 +132,9 @@ inline bool same_bits(const glm::vec4& a, const glm::vec4& b) { return std::memc
 //     λ_2·(z_2 − z_0) with λ_i = E_i / 2A, so ∂z/∂x = (A_1·(z_1 − z_0) + A_2·(z_2 − z_0)) ·
 //     (2^bits / 2A), ∂z/∂y with the B_i; DZ = max(|∂z/∂x|, |∂z/∂y|);
 //   * r = 2^(e − 23), e = ilogb(max(|z_0|, |z_1|, |z_2|)), at least −126 (also for all-zero depths)
-//     -- on a depth24_stencil8 buffer r = 2^-24 instead, the fixed-point buffer's resolution
-//     (GL leaves r "implementation-dependent" for fixed-point buffers; llvmpipe's, measured by
-//     tests/gl/test_render_targets_vs_reference.cpp);
+//     -- on a depth24_stencil8 buffer r = 2^-23 instead, two steps of the 24-bit buffer (GL
+//     leaves r "implementation-dependent" for fixed-point buffers; this is llvmpipe's, measured
+//     by tests/gl/test_render_targets_vs_reference.cpp: its implied r is within 0.1% of 2^-23);
 //   * o = factor · DZ + r · units.
 // llvmpipe computes the same quantities in float from its own (unsnapped) setup, so a sloped
 // triangle's offset may differ in the last bits; with factor = 0 on a triangle of constant depth
@@ -147,7 +147,7 @@ inline double polygon_offset(const PolygonOffset& offset, const TriangleEdges& e
     const double dz = std::max(std::fabs(dzdx), std::fabs(dzdy));
     const float zmax = std::max({std::fabs(z0), std::fabs(z1), std::fabs(z2)});
     const int e = zmax > 0.0f ? std::max(std::ilogb(zmax), -126) : -126;
-    const double r = depth24 ? 0x1p-24 : std::ldexp(1.0, e - 23);
+    const double r = depth24 ? 0x1p-23 : std::ldexp(1.0, e - 23);
     const double a = static_cast<double>(offset.factor) * dz, b = r * static_cast<double>(offset.units);
     return a + b;
 }
