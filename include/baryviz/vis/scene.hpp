@@ -203,8 +203,10 @@ DataColoring data_coloring(const Scene& scene, const ElementData& displayed);
 
 // Clears a framebuffer of the scene's size to its background and draws the mode into it.
 // Validates first (validate_scene). `format` is the colour target's: every mode draws into
-// either; an RGBA32F target keeps the fragment shaders' outputs as they are (render_image's
-// RGBA8 pixels are those values through unorm8_from_float), and its depth buffer is the same.
+// every float and unorm format (pipeline/color_target.hpp; an integer format is an InputError at
+// the draw, the modes write colours); an RGBA32F target keeps the fragment shaders' outputs as
+// they are (render_image's RGBA8 pixels are those values through unorm8_from_float), and its depth
+// buffer is the same.
 Framebuffer render(const Scene& scene, const RenderMode& mode, ColorFormat format = ColorFormat::rgba8);
 
 // render() into a framebuffer the caller keeps between frames (`render --repeat`, the gallery,
