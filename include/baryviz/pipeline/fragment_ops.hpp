@@ -85,8 +85,9 @@
 // products rounded the other way); about 40% of blended pixels differ by 1 somewhere. So the GL
 // tests allow 2 on blended pixels (3 in tests/gl/test_render_targets_vs_reference.cpp, whose
 // sources on a 1/256 grid with clamped negative channels reach 3; its header lists what llvmpipe
-// does with the other formats: rgba16f rounded toward zero, r32f "over" as fma(S − D, a, D)). Scissor, the eight depth functions, the depth mask, the write
-// masks with blending off and polygon offset of coplanar triangles are exact (0).
+// does with the other formats: rgba16f rounded toward zero, r32f "over" as fma(S − D, a, D)).
+// Scissor, the eight depth functions, the depth mask, the write masks with blending off and
+// polygon offset of coplanar triangles are exact (0).
 //
 // Stencil and gl_FragDepth, what llvmpipe does (the same Mesa; measured by
 // tests/gl/test_stencil_vs_reference.cpp through a DEPTH32F_STENCIL8 target, reading colour,
@@ -604,10 +605,8 @@ private:
     // FragmentWrite::other: the 24-bit depth, then target 0 in any format.
     [[gnu::noinline, gnu::cold]] void write_other(const FragmentSite& s, const glm::vec4& color) {
         if (depth24_write_) fb_.set_depth(s.x, s.y, depth24_value(s.z));
-        if (fb_.format() == ColorFormat::rgba8) {
-            write_general_rgba8(fb_.rgba8_at(s.x, s.y), color);
-        } else if (fb_.format() == ColorFormat::rgba32f) {
-            write_general_rgba32f(fb_.rgba32f_at(s.x, s.y), color);
+        if (fb_.format() == ColorFormat::rgba8 || fb_.format() == ColorFormat::rgba32f) {
+            write_general(s, color);
         } else {
             write_target(0, fb_.element(s.x, s.y), color);
         }
