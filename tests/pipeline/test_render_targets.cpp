@@ -477,7 +477,7 @@ TEST_CASE("render targets: points and lines write every output too, single-sampl
         draw_arrays(fb, state, vs, fs, std::span<const glm::vec3>(v), PrimitiveTopology::points, 0, 1);
         draw_arrays(fb, state, vs, fs, std::span<const glm::vec3>(v), PrimitiveTopology::lines, 1, 2);
         // The point is pixel (2, 2) (PNG row 5), the line row 6 (PNG row 1).
-        for (const std::pair<int, int> at : {std::pair{2, 5}, std::pair{4, 1}}) {
+        for (const std::pair<int, int>& at : {std::pair{2, 5}, std::pair{4, 1}}) {
             const int x = at.first, row = at.second;  // (no structured binding: Clang 14's doctest captures)
             CHECK(pixel(fb.read_target_rgba32f(0), x, row) == glm::vec4(0.5f));
             CHECK(pixel(fb.read_target_rgba32f(1), x, row) == glm::vec4(-1.0f, 2.0f, 0.0f, 1.0f));

@@ -54,14 +54,14 @@ std::vector<Line> manifest() {
     return lines;
 }
 
-// The manifest's command with the executable's path and the output redirected.
-std::string shell_command(std::string command, const std::string& output) {
+// The manifest's command with the executable's path, the output redirected and `extra` options.
+std::string shell_command(std::string command, const std::string& output, const std::string& extra = "") {
     const std::string prefix = "baryviz ";
     REQUIRE(command.compare(0, prefix.size(), prefix) == 0);
     const std::size_t o = command.rfind(" -o ");
     REQUIRE(o != std::string::npos);
     command = command.substr(prefix.size(), o - prefix.size());
-    return std::string("'") + BARYVIZ_CLI_PATH + "' " + command + " -o '" + output + "' > /dev/null";
+    return std::string("'") + BARYVIZ_CLI_PATH + "' " + command + extra + " -o '" + output + "' > /dev/null";
 }
 
 }  // namespace
@@ -116,4 +116,21 @@ TEST_CASE("reference images: every command re-renders identical pixels") {
         CAPTURE(mode);
         CHECK(modes.count(mode) == 1);
     }
+}
+
+// Lane-parallel shading (pipeline/fragment_lanes.hpp) must not change a pixel: every golden image
+// again with each fragment shaded on its own (the scalar instantiation of the same shaders). The
+// first case shows the default, lane-parallel, path gives the golden pixels.
+TEST_CASE("reference images: the scalar shading path gives the same pixels (--scalar-shading)") {
+    const std::vector<Line> lines = manifest();
+    const fs::path scratch = fs::temp_directory_path() / ("baryviz-vis-scalar-" + std::to_string(::getpid()));
+    fs::create_directories(scratch);
+    for (const Line& l : lines) {
+        CAPTURE(l.command);
+        const baryviz::ImageRGBA8 golden = baryviz::read_png((kDir / l.file).string());
+        const std::string output = (scratch / l.file).string();
+        REQUIRE(std::system(shell_command(l.command, output, " --scalar-shading").c_str()) == 0);
+        CHECK(baryviz::read_png(output).pixels == golden.pixels);
+    }
+    fs::remove_all(scratch);
 }

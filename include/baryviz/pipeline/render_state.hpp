@@ -194,6 +194,11 @@ struct RenderState {
     // Worker threads for the parallel stages; 0 means "as many as OpenMP offers". The image
     // does not depend on it.
     int threads = 0;
+
+    // Shade a lane-parallel fragment shader (fragment_lanes.hpp) four fragments at a time where
+    // the lane path applies; false runs its scalar operator() everywhere. The image does not
+    // depend on it (tests/vis/test_reference_images.cpp renders every golden image both ways).
+    bool lane_shading = true;
 };
 
 // The blending and write mask colour target `target` (0 <= target < kMaxColorTargets) is drawn with.

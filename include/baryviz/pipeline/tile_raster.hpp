@@ -42,6 +42,7 @@
 #include "baryviz/pipeline/fragment_ops.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/pipeline/interpolation.hpp"
+#include "baryviz/pipeline/lane_interpolation.hpp"
 #include "baryviz/pipeline/multisample.hpp"
 #include "baryviz/pipeline/raster.hpp"
 #include "baryviz/pipeline/render_state.hpp"
@@ -53,6 +54,7 @@
 #include <climits>
 #include <cstring>
 #include <span>
+#include <utility>
 
 namespace baryviz::detail {
 
@@ -94,6 +96,44 @@ template <class FS, class V, class Color>
     return run_fragment_shader(fs, f, color, frag_depth);
 }
 
+// Whether shade_quad_as<false> shades FS's quads lane-parallel (fragment_lanes.hpp, "Where the lane
+// path runs"): the shader opts in, has one colour output and writes neither depth nor a sample
+// mask, and does not ask for early_fragment_tests (whose discards keep their updates).
+template <class FS>
+constexpr bool lane_path_applies() {
+    return fragment_shader_lane_parallel<FS>() && !fragment_shader_writes_depth<FS>() && !fragment_shader_has_outputs<FS>() &&
+           !fragment_shader_writes_sample_mask<FS>() && !fragment_shader_early_fragment_tests<FS>();
+}
+
+// shade_quad_as's default path for a lane-parallel shader: the same steps, four lanes at a time --
+// window barycentrics and depth of the four lanes (lane_interpolation.hpp), the early depth test
+// of each covered lane, the varyings of all four, ONE call of the shader's lane operator(), then
+// the writes of the lanes it kept that are covered and passed. Every value a lane computes is the
+// one the scalar path computes for that pixel (lane_interpolation.hpp; test_lane_shading.cpp).
+template <class V, class FS>
+[[gnu::always_inline]] inline void shade_quad_lanes(const SetupTriangle<V>& t, int x, int y, unsigned mask, FragmentOps& ops,
+                                                    const FS& fs) {
+    const QuadScreen screen = quad_screen(t, x, y);
+    unsigned passed = mask;
+    if (ops.depth_test_enabled()) {
+        passed = 0;
+        for (int lane = 0; lane < kQuadLanes; ++lane) {
+            if (!(mask & lane_bit(lane))) continue;
+            const FragmentSite site{x + lane_dx(lane), y + lane_dy(lane), screen.z[lane], t.edges.counter_clockwise};
+            if (ops.early_depth_test(site)) passed |= lane_bit(lane);
+        }
+        if (passed == 0) return;
+    }
+    FragmentLanes<V> f;
+    interpolate_quad(t, x, y, mask, screen, f);
+    LaneVec4 color{0.0f, 0.0f, 0.0f, 0.0f};
+    const unsigned kept = fs(std::as_const(f), color) & passed;
+    for (int lane = 0; lane < kQuadLanes; ++lane) {
+        if (!(kept & lane_bit(lane))) continue;
+        ops.write_default({x + lane_dx(lane), y + lane_dy(lane), screen.z[lane], t.edges.counter_clockwise}, color.lane(lane));
+    }
+}
+
 // Shades the covered lanes (bits of `mask`) of the quad whose lane 0 is pixel (x, y).
 //
 // With early tests (the default), the tests come first and need only the window depth, so a
@@ -117,6 +157,10 @@ template <class FS, class V, class Color>
 template <bool General, class V, class FS>
 [[gnu::always_inline]] inline void shade_quad_as(const SetupTriangle<V>& t, int x, int y, unsigned mask, FragmentOps& ops,
                                                  const FS& fs, std::array<Fragment<V>, kQuadLanes>& quad) {
+    if constexpr (!General && lane_path_applies<FS>()) {
+        shade_quad_lanes(t, x, y, mask, ops, fs);
+        return;
+    }
     constexpr bool derivatives = fragment_shader_uses_derivatives<FS>();
     // Off the general path the tests run early exactly when the depth test is on (timing() is
     // early then, none when it is off).
@@ -513,6 +557,17 @@ template <class V, class FS>
     });
 }
 
+// A lane-parallel shader seen without its lane operator(): RenderState::lane_shading = false.
+template <class FS>
+struct ScalarShading {
+    const FS& fs;
+    static constexpr bool uses_derivatives = fragment_shader_uses_derivatives<FS>();
+    template <class Fragment, class Color>
+    FragmentResult operator()(const Fragment& f, Color& color) const {
+        return fs(f, color);
+    }
+};
+
 // The raster stage of one tile for one batch: its binned triangles in submission order.
 template <class V, class FS>
 void rasterize_tile(const TileGrid& grid, int tile_index, std::span<const ChunkScratch> batch, Framebuffer& fb,
@@ -522,6 +577,12 @@ void rasterize_tile(const TileGrid& grid, int tile_index, std::span<const ChunkS
     if (fb.multisampled()) [[unlikely]] {
         rasterize_tile_multisample<V>(tile, tile_index, batch, fb, state, fragment_shader);
         return;
+    }
+    if constexpr (lane_path_applies<FS>()) {
+        if (!state.lane_shading) {
+            rasterize_tile<V>(grid, tile_index, batch, fb, state, ScalarShading<FS>{fragment_shader});
+            return;
+        }
     }
     FragmentOps ops(fb, state, ShaderTestTraits{fragment_shader_writes_depth<FS>(), fragment_shader_early_fragment_tests<FS>()});
     std::array<Fragment<V>, kQuadLanes> quad{};

@@ -13,6 +13,7 @@
 // clamp(1/2 + d, 0, 1), so the colour changes across one pixel instead of in a jagged stair.
 //
 // Plain arithmetic only (no libm), NaN-safe: a NaN distance draws no line.
+#include "baryviz/pipeline/fragment_lanes.hpp"
 #include "baryviz/pipeline/shader.hpp"
 #include "baryviz/vis/value_range.hpp"
 
@@ -115,6 +116,33 @@ template <class V>
 glm::vec3 apply_wireframe(const Fragment<V>& f, const OverlayUniforms& u, const glm::vec3& color) {
     if (!u.wireframe) return color;
     return mix3(color, u.wireframe_color, line_coverage(triangle_edge_distance(f), u.wireframe_width));
+}
+
+// --- The lane forms (fragment_lanes.hpp): the functions above, per lane ------------------------
+// Each computes in every lane the operations of its scalar form above, with select for `?:`.
+
+inline FloatLanes saturate(FloatLanes x) { return select(x > 0.0f, select(x < 1.0f, x, 1.0f), 0.0f); }
+inline FloatLanes smooth_ramp(FloatLanes t) { return t * t * (3.0f - 2.0f * t); }
+inline FloatLanes pixel_distance(FloatLanes q, FloatLanes width) {
+    const FloatLanes a = lane_abs(q);
+    return select(width > 0.0f, a / width, select(a > 0.0f, std::numeric_limits<float>::infinity(), 0.0f));
+}
+inline FloatLanes line_coverage(FloatLanes distance_px, float width_px) {
+    return smooth_ramp(saturate(0.5f * width_px + 0.5f - distance_px));
+}
+inline LaneVec3 mix3(const LaneVec3& a, const LaneVec3& b, FloatLanes t) { return a + (b - a) * t; }
+
+template <class V>
+FloatLanes triangle_edge_distance(const FragmentLanes<V>& f) {
+    const LaneVec3& b = f.barycentric_noperspective;
+    const LaneVec3 w = fwidth(b);
+    return lane_min(pixel_distance(b.x, w.x), lane_min(pixel_distance(b.y, w.y), pixel_distance(b.z, w.z)));
+}
+
+template <class V>
+LaneVec3 apply_wireframe(const FragmentLanes<V>& f, const OverlayUniforms& u, const LaneVec3& color) {
+    if (!u.wireframe) return color;
+    return mix3(color, LaneVec3(u.wireframe_color), line_coverage(triangle_edge_distance(f), u.wireframe_width));
 }
 
 }  // namespace baryviz::vis

@@ -15,18 +15,22 @@
 // Determinism: only +, −, ×, ÷, comparisons and std::sqrt (correctly rounded by IEEE 754) are
 // used; cos^k is k-fold multiplication by squaring, not pow(). So the colours are bit-identical
 // across compilers and optimisation levels (with the project's -ffp-contract=off).
+#include "baryviz/pipeline/float_lanes.hpp"
 #include "baryviz/vis/lighting.hpp"
 
 #include <array>
 #include <cmath>
+#include <type_traits>
+#include <utility>
 
 #include <glm/glm.hpp>
 
 namespace baryviz::vis {
 
-// x^k for an integer k ≥ 0, by squaring (no pow()).
-inline float pow_int(float x, int k) {
-    float result = 1.0f;
+// x^k for an integer k ≥ 0, by squaring (no pow()); T is float or FloatLanes.
+template <class T>
+T pow_int(T x, int k) {
+    T result = 1.0f;
     while (k > 0) {
         if (k & 1) result *= x;
         x *= x;
@@ -41,8 +45,17 @@ inline glm::vec3 safe_normalize(const glm::vec3& v) {
     if (!(length_squared > 0.0f)) return glm::vec3(0.0f);
     return v / std::sqrt(length_squared);
 }
+inline LaneVec3 safe_normalize(const LaneVec3& v) {
+    const FloatLanes length_squared = v.x * v.x + v.y * v.y + v.z * v.z;
+    return select(length_squared > 0.0f, v / lane_sqrt(length_squared), LaneVec3(glm::vec3(0.0f)));
+}
 
 inline float dot3(const glm::vec3& a, const glm::vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline FloatLanes dot3(const LaneVec3& a, const LaneVec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// The component type of a vector type: float for glm::vec3, FloatLanes for LaneVec3.
+template <class Vec3>
+using component_t = std::remove_cvref_t<decltype(std::declval<const Vec3&>().x)>;
 
 // The uniforms of the lighting shaders: material, lights in world space, eye.
 struct PhongUniforms {
@@ -57,24 +70,35 @@ struct PhongUniforms {
 
 PhongUniforms make_phong_uniforms(const Lighting& lighting, const std::vector<WorldLight>& lights, const glm::vec3& eye);
 
-// n turned to face the eye (two-sided lighting), unit length.
-inline glm::vec3 facing_normal(const PhongUniforms& u, const glm::vec3& p, const glm::vec3& normal) {
-    const glm::vec3 n = safe_normalize(normal);
-    return dot3(n, u.eye - p) < 0.0f ? -n : n;
+// n turned to face the eye (two-sided lighting), unit length. Vec3 is glm::vec3 (one fragment or
+// vertex) or LaneVec3 (four fragments: fragment_lanes.hpp); each lane computes what the glm::vec3
+// instance computes.
+template <class Vec3>
+Vec3 facing_normal(const PhongUniforms& u, const Vec3& p, const Vec3& normal) {
+    using T = component_t<Vec3>;
+    const Vec3 n = safe_normalize(normal);
+    return select(dot3(n, uniform3<T>(u.eye) - p) < 0.0f, -n, n);
 }
 
-// I at p with normal n (thesis §1.3), RGB, not clamped (the framebuffer clamps).
-inline glm::vec3 phong_intensity(const PhongUniforms& u, const glm::vec3& p, const glm::vec3& normal) {
-    const glm::vec3 n = facing_normal(u, p, normal);
-    const glm::vec3 view = safe_normalize(u.eye - p);
-    glm::vec3 intensity = u.emission + u.ambient * u.ambient_intensity;
+// I at p with normal n (thesis §1.3), RGB, not clamped (the framebuffer clamps). A light behind
+// the surface (cos φ_j ≤ 0, or NaN) adds nothing: the scalar instance skips it, a lane keeps its
+// sum (select), so that lanes where it is in front are not held back.
+template <class Vec3>
+Vec3 phong_intensity(const PhongUniforms& u, const Vec3& p, const Vec3& normal) {
+    using T = component_t<Vec3>;
+    const Vec3 n = facing_normal(u, p, normal);
+    const Vec3 view = safe_normalize(uniform3<T>(u.eye) - p);
+    Vec3 intensity = uniform3<T>(u.emission + u.ambient * u.ambient_intensity);
     for (int j = 0; j < u.light_count; ++j) {
-        const glm::vec3 to_light = safe_normalize(u.lights[j].position - p);
-        const float cos_phi = dot3(n, to_light);
-        if (!(cos_phi > 0.0f)) continue;
-        const glm::vec3 reflected = 2.0f * cos_phi * n - to_light;
-        const float cos_alpha = std::max(dot3(reflected, view), 0.0f);
-        intensity += (u.diffuse * cos_phi + u.specular * pow_int(cos_alpha, u.shininess)) * u.lights[j].intensity;
+        const Vec3 to_light = safe_normalize(uniform3<T>(u.lights[j].position) - p);
+        const T cos_phi = dot3(n, to_light);
+        const mask_t<T> in_front = cos_phi > 0.0f;
+        if (!any_lane(in_front)) continue;
+        const Vec3 reflected = 2.0f * cos_phi * n - to_light;
+        const T cos_alpha = lane_max(dot3(reflected, view), T(0.0f));
+        const Vec3 term = (uniform3<T>(u.diffuse) * cos_phi + uniform3<T>(u.specular) * pow_int(cos_alpha, u.shininess)) *
+                          uniform3<T>(u.lights[j].intensity);
+        intensity = select(in_front, intensity + term, intensity);
     }
     return intensity;
 }
