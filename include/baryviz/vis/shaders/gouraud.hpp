@@ -21,11 +21,23 @@ struct GouraudPayload {
 };
 using GouraudVertexShader = SurfaceVertexShader<GouraudPayload>;
 
+// Lane-parallel (fragment_lanes.hpp): one body over the fragment type, for one fragment or a quad.
 struct GouraudFragmentShader {
+    static constexpr bool lane_parallel = true;
     OverlayUniforms overlay;
+
+    template <class F>
+    vec3_t<fragment_value_t<F>> color(const F& f) const {
+        return apply_wireframe(f, overlay, vec3_t<fragment_value_t<F>>(smooth_varying(f, &GouraudVaryings::color)));
+    }
     FragmentResult operator()(const Fragment<GouraudVertex>& f, glm::vec4& out) const {
-        out = glm::vec4(apply_wireframe(f, overlay, f.smooth.color), 1.0f);
+        out = glm::vec4(color(f), 1.0f);
         return FragmentResult::keep;
+    }
+    unsigned operator()(const FragmentLanes<GouraudVertex>& f, LaneVec4& out) const {
+        const LaneVec3 rgb = color(f);
+        out = {rgb.x, rgb.y, rgb.z, 1.0f};
+        return 0xFu;
     }
 };
 

@@ -102,6 +102,53 @@ float region_border_distance(const Fragment<V>& f, int winner, int other) {
     return pixel_distance(gap(f), fwidth(f, gap));
 }
 
+// --- The lane forms (fragment_lanes.hpp) of the max-diagram rules above ---------------------------
+// A corner index per lane (0, 1 or 2 in each 32-bit lane); each function computes in every lane
+// what its scalar form above computes for that fragment.
+using CornerLanes = LaneMask::Raw;
+
+inline CornerLanes select_corner(LaneMask m, CornerLanes a, CornerLanes b) { return (m.v & a) | (~m.v & b); }
+inline CornerLanes corner_lanes(int c) { return CornerLanes{c, c, c, c}; }
+inline LaneMask is_corner(CornerLanes k, int c) { return {k == corner_lanes(c)}; }
+
+// c[k] per lane.
+inline FloatLanes component(const LaneVec3& c, CornerLanes k) { return select(is_corner(k, 0), c.x, select(is_corner(k, 1), c.y, c.z)); }
+inline float component(const glm::vec3& c, int k) { return c[k]; }
+// A triangle's wedge colour of corner k per lane (the scalar form: colors[k]).
+inline LaneVec3 wedge_color(const std::array<glm::vec3, 3>& colors, CornerLanes k) {
+    return select(is_corner(k, 0), LaneVec3(colors[0]), select(is_corner(k, 1), LaneVec3(colors[1]), LaneVec3(colors[2])));
+}
+inline const glm::vec3& wedge_color(const std::array<glm::vec3, 3>& colors, int k) { return colors[k]; }
+
+inline CornerLanes max_diagram_corner(const LaneVec3& c) {
+    return select_corner(c.x > c.y, select_corner(c.x > c.z, corner_lanes(0), corner_lanes(2)),
+                         select_corner(c.y > c.z, corner_lanes(1), corner_lanes(2)));
+}
+inline CornerLanes runner_up_corner(const LaneVec3& c, CornerLanes winner) {
+    // (winner + 1) % 3 and (winner + 2) % 3.
+    const CornerLanes a = select_corner(is_corner(winner, 0), corner_lanes(1), select_corner(is_corner(winner, 1), corner_lanes(2), corner_lanes(0)));
+    const CornerLanes b = select_corner(is_corner(winner, 0), corner_lanes(2), select_corner(is_corner(winner, 1), corner_lanes(0), corner_lanes(1)));
+    return select_corner(component(c, a) >= component(c, b), a, b);
+}
+
+// region_border_distance per lane: lane i's gap coords[w_i] − coords[o_i] and its derivatives,
+// which take lane i's OWN corners at the neighbouring lanes (as the scalar quad evaluates f's gap
+// lambda on its neighbours): dFdx = gap_i(lane (i & 2) | 1) − gap_i(lane i & 2), and likewise dFdy.
+template <class V>
+FloatLanes region_border_distance(const FragmentLanes<V>& f, CornerLanes winner, CornerLanes other) {
+    const LaneVec3 c = smooth_varying(f, &RegionVaryings::coords);
+    const auto shuffled = [&](auto pick) { return LaneVec3(pick(c.x), pick(c.y), pick(c.z)); };
+    const auto gap = [&](const LaneVec3& q) { return component(q, winner) - component(q, other); };
+    const LaneVec3 right = shuffled([](FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 1, 1, 3, 3)); });
+    const LaneVec3 left = shuffled([](FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 0, 0, 2, 2)); });
+    const LaneVec3 top = shuffled([](FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 2, 3, 2, 3)); });
+    const LaneVec3 bottom = shuffled([](FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 0, 1, 0, 1)); });
+    const FloatLanes width = lane_abs(gap(right) - gap(left)) + lane_abs(gap(top) - gap(bottom));
+    return pixel_distance(gap(c), width);
+}
+
+inline FloatLanes region_weight(FloatLanes distance_px) { return select(distance_px >= 0.0f, saturate(0.5f + distance_px), 0.5f); }
+
 // The finishing steps of a region mode's fragment: blend with the neighbouring region's colour
 // across the border (antialias), light, then border lines and wireframe.
 //   `border_px`   distance to the region border inside the triangle;

@@ -25,18 +25,31 @@ struct VertexFlatPayload {
 };
 using VertexFlatVertexShader = SurfaceVertexShader<VertexFlatPayload>;
 
+// Lane-parallel (fragment_lanes.hpp): one body over the fragment type, for one fragment or a quad.
 struct VertexFlatFragmentShader {
+    static constexpr bool lane_parallel = true;
     OverlayUniforms overlay;
+
+    template <class F>
+    vec3_t<fragment_value_t<F>> color(const F& f) const {
+        using T = fragment_value_t<F>;
+        const vec3_t<T> coords = vec3_t<T>(smooth_varying(f, &RegionVaryings::coords));
+        const auto corner = max_diagram_corner(coords);  // listing 4
+        vec3_t<T> rgb = wedge_color(f.flat.color, corner);
+        const auto other = runner_up_corner(coords, corner);
+        const T border = region_border_distance(f, corner, other);
+        if (overlay.antialias) rgb = mix3(vec3_t<T>(wedge_color(f.flat.color, other)), rgb, region_weight(border));
+        if (overlay.borders) rgb = mix3(rgb, uniform3<T>(overlay.border_color), line_coverage(border, overlay.border_width));
+        return apply_wireframe(f, overlay, rgb);
+    }
     FragmentResult operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
-        const glm::vec3& coords = f.smooth.coords;
-        const int corner = max_diagram_corner(coords);  // listing 4
-        glm::vec3 rgb = f.flat.color[corner];
-        const int other = runner_up_corner(coords, corner);
-        const float border = region_border_distance(f, corner, other);
-        if (overlay.antialias) rgb = mix3(f.flat.color[other], rgb, region_weight(border));
-        if (overlay.borders) rgb = mix3(rgb, overlay.border_color, line_coverage(border, overlay.border_width));
-        out = glm::vec4(apply_wireframe(f, overlay, rgb), 1.0f);
+        out = glm::vec4(color(f), 1.0f);
         return FragmentResult::keep;
+    }
+    unsigned operator()(const FragmentLanes<RegionVertex>& f, LaneVec4& out) const {
+        const LaneVec3 rgb = color(f);
+        out = {rgb.x, rgb.y, rgb.z, 1.0f};
+        return 0xFu;
     }
 };
 
