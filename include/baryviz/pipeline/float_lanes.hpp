@@ -117,6 +117,17 @@ inline FloatLanes lane_min(FloatLanes a, FloatLanes b) { return select(b < a, b,
 inline float lane_max(float a, float b) { return (a < b) ? b : a; }
 inline FloatLanes lane_max(FloatLanes a, FloatLanes b) { return select(a < b, b, a); }
 
+// sum + term() where m, else sum: for one value a branch (term() runs only when it is taken, as
+// in the scalar code it mirrors), for lanes a select of the sum computed in every lane.
+template <class Term>
+float add_where(bool m, float sum, Term&& term) {
+    return m ? sum + term() : sum;
+}
+template <class Term>
+FloatLanes add_where(LaneMask m, FloatLanes sum, Term&& term) {
+    return select(m, sum + term(), sum);
+}
+
 // Whether any lane is true.
 inline bool any_lane(bool m) { return m; }
 inline bool any_lane(LaneMask m) { return m.bits() != 0; }

@@ -56,9 +56,24 @@ struct FragmentLanes {
     LaneVec3 barycentric_noperspective;  // window-space barycentric coordinates
     LaneVec4 frag_coord;                 // gl_FragCoord
     bool front_facing;                   // gl_FrontFacing (one triangle: the same in every lane)
-    unsigned helper;                     // gl_HelperInvocation: bit i for lane i
+    // gl_HelperInvocation: bit i when lane i is not written -- its pixel is not covered, or it
+    // failed the early tests (GL runs such a lane only as a helper, for its neighbours'
+    // derivatives). A shader may skip work a helper lane's output would need (not its inputs:
+    // neighbours' derivatives read them); active_lanes() is the complement.
+    unsigned helper;
     std::uint32_t primitive_id;          // gl_PrimitiveID
 };
+
+// The lanes whose output is written (not helpers): bit i for lane i; 1 for a Fragment (which the
+// pipeline runs only where it is written).
+template <class Vertex>
+unsigned active_lanes(const FragmentLanes<Vertex>& f) {
+    return ~f.helper & 0xFu;
+}
+template <class Vertex>
+unsigned active_lanes(const Fragment<Vertex>&) {
+    return 1u;
+}
 
 // Whether fragment shader FS is shaded lane-parallel where it can be (the trait above).
 template <class FS>

@@ -63,9 +63,10 @@ QuadScreen quad_screen(const SetupTriangle<V>& t, int x, int y) {
     return s;
 }
 
-// Fills f with the quad's varyings, barycentrics and built-ins; `covered` holds the covered lanes.
+// Fills f with the quad's varyings, barycentrics and built-ins; `written` holds the lanes whose
+// output is written (covered and passed the early tests), the others are helpers.
 template <class V>
-void interpolate_quad(const SetupTriangle<V>& t, int x, int y, unsigned covered, const QuadScreen& s, FragmentLanes<V>& f) {
+void interpolate_quad(const SetupTriangle<V>& t, int x, int y, unsigned written, const QuadScreen& s, FragmentLanes<V>& f) {
     constexpr std::size_t ns = smooth_count_v<V>;
     constexpr std::size_t nn = float_count_v<typename V::NoPerspective>;
     const std::array<DoubleLanes, 3>& l = s.lambda;
@@ -91,7 +92,7 @@ void interpolate_quad(const SetupTriangle<V>& t, int x, int y, unsigned covered,
     f.frag_coord = LaneVec4{FloatLanes::of(fx, fx1, fx, fx1) + 0.5f, FloatLanes::of(fy, fy, fy1, fy1) + 0.5f, s.z,
                             to_float_lanes(d)};
     f.front_facing = t.edges.counter_clockwise;
-    f.helper = ~covered & 0xFu;
+    f.helper = ~written & 0xFu;
     f.primitive_id = t.primitive_id;
 }
 

@@ -125,7 +125,7 @@ template <class V, class FS>
         if (passed == 0) return;
     }
     FragmentLanes<V> f;
-    interpolate_quad(t, x, y, mask, screen, f);
+    interpolate_quad(t, x, y, passed, screen, f);
     LaneVec4 color{0.0f, 0.0f, 0.0f, 0.0f};
     const unsigned kept = fs(std::as_const(f), color) & passed;
     for (int lane = 0; lane < kQuadLanes; ++lane) {

@@ -29,18 +29,32 @@ struct CurvaturePayload {
 };
 using CurvatureVertexShader = SurfaceVertexShader<CurvaturePayload>;
 
+// Lane-parallel (fragment_lanes.hpp): one body over the fragment type, for one fragment or a quad
+// (the colour map is looked up per lane).
 struct CurvatureConstantFragmentShader {
+    static constexpr bool lane_parallel = true;
     DataUniforms u;
     bool per_corner_data = false;  // corner data: triangle edges are region borders too
+
+    template <class F>
+    vec3_t<fragment_value_t<F>> color(const F& f) const {
+        using T = fragment_value_t<F>;
+        const vec3_t<T> coords = vec3_t<T>(smooth_varying(f, &RegionVaryings::coords));
+        const auto corner = max_diagram_corner(coords);  // listing 4
+        const auto other = runner_up_corner(coords, corner);
+        const vec3_t<T> values = vec3_t<T>(f.flat.value);
+        const vec3_t<T> rgb = u.color_of(component(values, corner), active_lanes(f));
+        const vec3_t<T> neighbour = u.color_of(component(values, other), active_lanes(f));
+        return finish_region(f, u, rgb, neighbour, region_border_distance(f, corner, other), per_corner_data);
+    }
     FragmentResult operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {
-        const glm::vec3& coords = f.smooth.coords;
-        const int corner = max_diagram_corner(coords);  // listing 4
-        const int other = runner_up_corner(coords, corner);
-        const glm::vec3 rgb = u.color_of(f.flat.value[corner]);
-        const glm::vec3 neighbour = u.color_of(f.flat.value[other]);
-        out = glm::vec4(finish_region(f, u, rgb, neighbour, region_border_distance(f, corner, other), per_corner_data),
-                        1.0f);
+        out = glm::vec4(color(f), 1.0f);
         return FragmentResult::keep;
+    }
+    unsigned operator()(const FragmentLanes<RegionVertex>& f, LaneVec4& out) const {
+        const LaneVec3 rgb = color(f);
+        out = {rgb.x, rgb.y, rgb.z, 1.0f};
+        return 0xFu;
     }
 };
 

@@ -77,7 +77,14 @@ template <class Vec3>
 Vec3 facing_normal(const PhongUniforms& u, const Vec3& p, const Vec3& normal) {
     using T = component_t<Vec3>;
     const Vec3 n = safe_normalize(normal);
-    return select(dot3(n, uniform3<T>(u.eye) - p) < 0.0f, -n, n);
+    const mask_t<T> away = dot3(n, uniform3<T>(u.eye) - p) < 0.0f;
+    // One fragment: the branch, not select(), which computes −n always and copies both vectors
+    // (callgrind, curvature-gouraud on the horse at 1024², 1 thread: +1.4% of the frame).
+    if constexpr (std::is_same_v<T, float>) {
+        return away ? -n : n;
+    } else {
+        return select(away, -n, n);
+    }
 }
 
 // I at p with normal n (thesis §1.3), RGB, not clamped (the framebuffer clamps). A light behind
@@ -105,15 +112,18 @@ Vec3 phong_intensity(const PhongUniforms& u, const Vec3& p, const Vec3& normal) 
 
 // The factor a data colour is multiplied by in lit data modes (lighting.hpp, data_floor):
 // m = floor + (1 − floor)·Σ_j cos φ_j·|I_j| / Σ_j |I_j|, with |I| the mean of the RGB intensity.
-inline float data_modulation(const PhongUniforms& u, const glm::vec3& p, const glm::vec3& normal) {
-    const glm::vec3 n = facing_normal(u, p, normal);
-    float diffuse = 0.0f;
+// Vec3: glm::vec3 or LaneVec3, as for phong_intensity (a light behind adds nothing: select).
+template <class Vec3>
+component_t<Vec3> data_modulation(const PhongUniforms& u, const Vec3& p, const Vec3& normal) {
+    using T = component_t<Vec3>;
+    const Vec3 n = facing_normal(u, p, normal);
+    T diffuse = 0.0f;
     for (int j = 0; j < u.light_count; ++j) {
-        const float cos_phi = dot3(n, safe_normalize(u.lights[j].position - p));
+        const T cos_phi = dot3(n, safe_normalize(uniform3<T>(u.lights[j].position) - p));
         const glm::vec3& i = u.lights[j].intensity;
-        if (cos_phi > 0.0f) diffuse += cos_phi * ((i.x + i.y + i.z) / 3.0f);
+        diffuse = add_where(cos_phi > 0.0f, diffuse, [&] { return cos_phi * ((i.x + i.y + i.z) / 3.0f); });
     }
-    const float d = u.total_intensity > 0.0f ? std::min(diffuse / u.total_intensity, 1.0f) : 1.0f;
+    const T d = u.total_intensity > 0.0f ? lane_min(diffuse / u.total_intensity, T(1.0f)) : T(1.0f);
     return u.data_floor + (1.0f - u.data_floor) * d;
 }
 

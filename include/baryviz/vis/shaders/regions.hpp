@@ -153,15 +153,16 @@ inline FloatLanes region_weight(FloatLanes distance_px) { return select(distance
 // across the border (antialias), light, then border lines and wireframe.
 //   `border_px`   distance to the region border inside the triangle;
 //   `edges_are_borders`  corner, halfedge and face data change at triangle edges too.
-template <class V>
-glm::vec3 finish_region(const Fragment<V>& f, const DataUniforms& u, glm::vec3 color, const glm::vec3& neighbour,
-                        float border_px, bool edges_are_borders) {
+// F is a Fragment (Vec3 glm::vec3, T float) or a FragmentLanes (LaneVec3, FloatLanes).
+template <class F, class Vec3, class T>
+Vec3 finish_region(const F& f, const DataUniforms& u, Vec3 color, const Vec3& neighbour, T border_px, bool edges_are_borders) {
     if (u.overlay.antialias) color = mix3(neighbour, color, region_weight(border_px));
-    color = u.shade(color, f.smooth.world_position, f.smooth.world_normal);
+    color = u.shade(color, Vec3(smooth_varying(f, &RegionVaryings::world_position)),
+                    Vec3(smooth_varying(f, &RegionVaryings::world_normal)));
     if (u.overlay.borders) {
-        float d = border_px;
-        if (edges_are_borders) d = std::min(d, triangle_edge_distance(f));
-        color = mix3(color, u.overlay.border_color, line_coverage(d, u.overlay.border_width));
+        T d = border_px;
+        if (edges_are_borders) d = lane_min(d, triangle_edge_distance(f));
+        color = mix3(color, uniform3<T>(u.overlay.border_color), line_coverage(d, u.overlay.border_width));
     }
     return apply_wireframe(f, u.overlay, color);
 }

@@ -104,10 +104,21 @@ struct DataUniforms {
     PhongUniforms phong;
     OverlayUniforms overlay;
 
-    // The colour map applied to a value (NaN: the no-data colour).
+    // The colour map applied to a value (NaN: the no-data colour); for lanes, to the value of each
+    // lane in `active` (bit i: lane i; fragment_lanes.hpp, active_lanes), zeros in the others.
     glm::vec3 color_of(float value) const { return map->map(value, range); }
-    // Lighting modulation (lighting.hpp, data_floor) when lit.
-    glm::vec3 shade(const glm::vec3& color, const glm::vec3& p, const glm::vec3& n) const {
+    glm::vec3 color_of(float value, unsigned /*active: one fragment*/) const { return color_of(value); }
+    LaneVec3 color_of(FloatLanes value, unsigned active) const {
+        std::array<glm::vec3, 4> c{};
+        for (int lane = 0; lane < 4; ++lane) {
+            if (active & (1u << lane)) c[static_cast<std::size_t>(lane)] = color_of(value[lane]);
+        }
+        return {FloatLanes::of(c[0].x, c[1].x, c[2].x, c[3].x), FloatLanes::of(c[0].y, c[1].y, c[2].y, c[3].y),
+                FloatLanes::of(c[0].z, c[1].z, c[2].z, c[3].z)};
+    }
+    // Lighting modulation (lighting.hpp, data_floor) when lit; Vec3 is glm::vec3 or LaneVec3.
+    template <class Vec3>
+    Vec3 shade(const Vec3& color, const Vec3& p, const Vec3& n) const {
         return lit ? color * data_modulation(phong, p, n) : color;
     }
 };
