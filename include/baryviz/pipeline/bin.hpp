@@ -14,6 +14,10 @@
 //     the chunk's BinCounts (draw_scratch.hpp; this_thread_bin_counts() sums them) -- the
 //     trivial reject / trivial accept test of Mesa llvmpipe's lp_setup_bin_triangle
 //     (lp_setup_tri.c), on pixel centres instead of tile corners;
+//   * tiny triangles (tiny_triangle_tile, tiny_quad_masks): a triangle whose bounds lie within
+//     2 × 2 quads of one tile has its up to 16 pixel centres tested once by setup -- dropped
+//     when none is covered (counted as tiny_empty), else binned with its quads' lane masks
+//     (SetupTriangle::quad_masks; counted as tiny), which the raster stage shades untested;
 //   * reading: for_each_binned_triangle, a tile's triangles across a batch in submission order
 //     (raster stage);
 //   * multisampled framebuffers (TileGrid::sample_margin = 1): a triangle's bounds are widened
@@ -26,8 +30,8 @@
 //     from draw to draw;
 //   * use the "full" verdict: a fully covered tile is rasterized like a partial one (its
 //     coverage is still tested per quad); it is only counted for now;
-//   * test a triangle whose bounds lie in one tile: it is binned there untested (the tile's
-//     rasterize_in_tile tests its few quads anyway), counted as single_tile.
+//   * test a triangle that is not tiny and whose bounds lie in one tile: it is binned there
+//     untested (the tile's rasterize_in_tile tests its quads anyway), counted as single_tile.
 //
 // Order: each chunk of kChunkTriangles consecutive triangles has its own bins, filled by one
 // thread in submission order; a tile's reader walks the batch's chunks in chunk order. So every
@@ -41,12 +45,14 @@
 // not overflow where coverage does not.
 #include "baryviz/pipeline/draw_scratch.hpp"
 #include "baryviz/pipeline/interpolation.hpp"
+#include "baryviz/pipeline/raster.hpp"
 #include "baryviz/pipeline/render_state.hpp"
 #include "baryviz/pipeline/setup.hpp"
 #include "baryviz/pipeline/shader.hpp"
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <climits>
 #include <cstdint>
 #include <span>
@@ -75,6 +81,9 @@ struct SetupTriangle {
     std::array<AttributePlane, attribute_count_v<V>> attributes;  // smooth, then noperspective
     typename V::Flat flat;
     std::uint32_t primitive_id;
+    // A tiny triangle's coverage (tiny_quad_masks), else 0: the raster stage shades these
+    // quads, with these lanes, and tests nothing. Last, so that no other member moves.
+    std::uint16_t quad_masks;
 };
 
 inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
@@ -92,7 +101,12 @@ struct TileGrid {
     // centre; multisample.hpp). raster_bounds widens them, classify_tile_samples bins by it.
     int sample_margin = 0;
 
+    // log2(tile_size) when it is a power of two (the default 64), else −1: tile_of shifts then.
+    int tile_shift = -1;
+
     int count() const { return columns * rows; }
+    // The tile column (or row) of pixel column (or row) v >= 0.
+    int tile_of(int v) const { return tile_shift >= 0 ? v >> tile_shift : v / tile_size; }
     PixelRect tile(int index) const {
         const int tx = index % columns, ty = index / columns;
         return {tx * tile_size, ty * tile_size, (tx + 1) * tile_size, (ty + 1) * tile_size};
@@ -104,6 +118,7 @@ inline TileGrid make_tile_grid(int width, int height, const RenderState& state) 
     grid.tile_size = state.tile_size;
     grid.columns = (width + state.tile_size - 1) / state.tile_size;
     grid.rows = (height + state.tile_size - 1) / state.tile_size;
+    if ((state.tile_size & (state.tile_size - 1)) == 0) grid.tile_shift = std::countr_zero(static_cast<unsigned>(state.tile_size));
     grid.scissor = intersect({state.viewport.x, state.viewport.y, state.viewport.x + state.viewport.width,
                               state.viewport.y + state.viewport.height},
                              {0, 0, width, height});
@@ -197,8 +212,8 @@ inline TileCoverage classify_tile_samples(const TriangleEdges& t, const PixelRec
 inline void bin_triangle(const TileGrid& grid, const TriangleEdges& edges, std::uint32_t index, ChunkScratch& chunk) {
     const PixelRect& bounds = edges.bounds;
     const int ts = grid.tile_size;
-    const int tx0 = bounds.x0 / ts, tx1 = (bounds.x1 - 1) / ts;
-    const int ty0 = bounds.y0 / ts, ty1 = (bounds.y1 - 1) / ts;
+    const int tx0 = grid.tile_of(bounds.x0), tx1 = grid.tile_of(bounds.x1 - 1);
+    const int ty0 = grid.tile_of(bounds.y0), ty1 = grid.tile_of(bounds.y1 - 1);
     if (tx0 == tx1 && ty0 == ty1) {
         chunk.bins.add(static_cast<std::uint32_t>(ty0 * grid.columns + tx0), index);
         ++chunk.bin_counts.single_tile;
@@ -217,6 +232,66 @@ inline void bin_triangle(const TileGrid& grid, const TriangleEdges& edges, std::
         }
     }
     chunk.bin_counts += counts;
+}
+
+// Tiny triangles (a fast path of Mesa llvmpipe's kind, lp_setup_tri.c's small-triangle
+// rasterization): on a single-sample grid, a triangle whose bounds (scissored, not empty) lie in
+// one tile and within 2 × 2 quads -- quad origins quad_origin(x0) .. quad_origin(x1 − 1) at most
+// 2 apart on each axis, at most 16 pixel centres -- has the coverage of those quads computed once
+// by setup. Most of S1's 1.3M triangles are (1 to 2 pixels each). Returns the tile's index, or
+// −1 for a triangle that is not tiny.
+inline int tiny_triangle_tile(const TileGrid& grid, const PixelRect& b) {
+    if (grid.sample_margin != 0) return -1;
+    if ((((b.x1 - 1) & ~1) - (b.x0 & ~1)) > 2 || (((b.y1 - 1) & ~1) - (b.y0 & ~1)) > 2) return -1;
+    const int tx = grid.tile_of(b.x0), ty = grid.tile_of(b.y0);
+    if (grid.tile_of(b.x1 - 1) != tx || grid.tile_of(b.y1 - 1) != ty) return -1;
+    return ty * grid.columns + tx;
+}
+
+// The covered lanes of a tiny triangle's (up to) four quads, 4 bits each, within its bounds r
+// (the pixels of its tile it may cover): bits 4k .. 4k + 3 for the quad whose lane 0 is pixel
+// (quad_origin(r.x0) + 2 (k & 1), quad_origin(r.y0) + 2 (k >> 1)), lane i of a quad its pixel
+// (x + (i & 1), y + (i >> 1)) (shader.hpp, Fragment::quad), so that k runs over the quads in the
+// raster stage's order (rows bottom to top, quads left to right); the lanes outside r are 0. 0 when no centre is covered: setup then
+// drops the triangle before binning it. Each centre of r is tested once, by covers_pixel's test
+// (E_i + bias_i >= 0 for all i, read as: the sign bit of the three values' OR is clear), the
+// values stepped exactly from r's first pixel by a_i·2^bits per pixel right and b_i·2^bits per
+// pixel up. Limits: 64-bit values at pixels of the bounds, exact as covers_pixel's.
+inline std::uint16_t tiny_quad_masks(const TriangleEdges& t, const PixelRect& r) {
+    const int bits = t.subpixel_bits;
+    const std::int64_t px = std::int64_t{r.x0} << bits, py = std::int64_t{r.y0} << bits;
+    std::array<std::int64_t, 3> row, step_x, step_y;
+    for (int i = 0; i < 3; ++i) {
+        const EdgeFunction& e = t.edge[i];
+        row[i] = e.a * px + e.b * py + e.c + e.bias;
+        step_x[i] = e.a * (std::int64_t{1} << bits);
+        step_y[i] = e.b * (std::int64_t{1} << bits);
+    }
+    // Pixel (X, Y) of the 4 × 4 block from (quad_origin(r.x0), quad_origin(r.y0)) is bit
+    // 4 (Y − y0) + (X − x0) here.
+    unsigned pixels = 0;
+    const int first = 4 * (r.y0 & 1) + (r.x0 & 1), width = r.x1 - r.x0, height = r.y1 - r.y0;
+    for (int j = 0; j < height; ++j) {
+        std::int64_t v0 = row[0], v1 = row[1], v2 = row[2];
+        for (int i = 0; i < width; ++i) {
+            pixels |= static_cast<unsigned>(static_cast<std::uint64_t>(~(v0 | v1 | v2)) >> 63) << (first + 4 * j + i);
+            v0 += step_x[0];
+            v1 += step_x[1];
+            v2 += step_x[2];
+        }
+        row[0] += step_y[0];
+        row[1] += step_y[1];
+        row[2] += step_y[2];
+    }
+    // Rows of the block -> quads: bits 2-3 (row y0, quad 1) and 4-5 (row y0 + 1, quad 0) swap
+    // places, and so do bits 10-11 and 12-13 (rows y0 + 2, y0 + 3).
+    return static_cast<std::uint16_t>((pixels & 0xC3C3u) | ((pixels & 0x0C0Cu) << 2) | ((pixels & 0x3030u) >> 2));
+}
+
+// Bins a tiny triangle into its tile (tiny_triangle_tile).
+inline void bin_tiny_triangle(int tile, std::uint32_t index, ChunkScratch& chunk) {
+    chunk.bins.add(static_cast<std::uint32_t>(tile), index);
+    ++chunk.bin_counts.tiny;
 }
 
 // After the chunk's last triangle: groups its bins by tile (a stable sort: submission order kept).

@@ -47,6 +47,9 @@ public:
     }
     std::size_t size() const { return size_; }
     void clear() { size_ = 0; }
+    // Drops the last object (size() > 0): the primitive stage's take-back of a triangle it
+    // stored, then found to cover nothing.
+    void pop_back() { --size_; }
 
 private:
     template <class T>
@@ -82,19 +85,23 @@ struct ChunkBins {
 };
 
 // What binning did with the triangles of a chunk (bin.hpp, bin_triangle): one count per
-// triangle whose bounds lie in one tile, one per tile of a larger bounding box. Only counted:
-// the raster stage treats a partial and a full tile alike.
+// triangle whose bounds lie in one tile, one per tile of a larger bounding box, one per tiny
+// triangle (bounds within 2 × 2 quads of one tile, single-sample: bin.hpp, tiny_quad_masks).
 struct BinCounts {
     std::uint64_t single_tile = 0;  // triangles binned into the one tile their bounds touch, untested
     std::uint64_t outside = 0;      // tiles skipped: no pixel centre of the tile within the bounds is covered
     std::uint64_t partial = 0;      // tiles binned: a centre may be covered (not necessarily one is)
     std::uint64_t full = 0;         // tiles binned: every centre of the tile within the bounds is covered
+    std::uint64_t tiny = 0;         // tiny triangles binned with their quads' coverage (some centre covered)
+    std::uint64_t tiny_empty = 0;   // tiny triangles dropped before binning: no pixel centre covered
 
     BinCounts& operator+=(const BinCounts& o) {
         single_tile += o.single_tile;
         outside += o.outside;
         partial += o.partial;
         full += o.full;
+        tiny += o.tiny;
+        tiny_empty += o.tiny_empty;
         return *this;
     }
     bool operator==(const BinCounts&) const = default;

@@ -10,7 +10,9 @@
 //     triangles;
 //   * the viewport transform and snapping (fixed_point.hpp), integer edge setup (setup.hpp),
 //     face culling, clipping of the bounds to the grid's scissor rectangle (viewport and
-//     scissor test), attribute planes, the polygon offset of the depth plane;
+//     scissor test), the tiny-triangle test (bin.hpp: a triangle within 2 × 2 quads of one
+//     tile that covers no pixel centre is dropped here), attribute planes, the polygon offset
+//     of the depth plane;
 //   * handing each surviving triangle to the binner (bin.hpp).
 // Does NOT:
 //   * run the vertex shader (draw.hpp's vertex stage);
@@ -152,23 +154,40 @@ inline double polygon_offset(const PolygonOffset& offset, const TriangleEdges& e
     return a + b;
 }
 
-// Setup, culling and binning of one triangle whose vertices are projected and snapped.
+// Setup, culling and binning of one triangle whose vertices are projected and snapped: the
+// steps of setup_triangle (setup.hpp) one by one, each rejection as early as it can be made
+// (zero area, the face, empty bounds; then a tiny triangle that covers no pixel centre: bin.hpp,
+// tiny_quad_masks), the edges written straight into the stored triangle.
 template <class V>
 void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const ProjectedVertex*, 3>& v,
                    const std::array<std::array<float, attribute_count_v<V>>, 3>& attributes,
                    const typename V::Flat& flat, std::uint32_t primitive_id, ChunkScratch& out) {
-    const auto edges = setup_triangle({v[0]->snapped(), v[1]->snapped(), v[2]->snapped()}, ctx.state.subpixel_bits);
-    if (!edges) return;  // zero area after snapping
+    const int bits = ctx.state.subpixel_bits;
+    const std::array<SnappedVertex, 3> s = to_centre_grid({v[0]->snapped(), v[1]->snapped(), v[2]->snapped()}, bits);
+    const std::int64_t twice_area = twice_signed_area(s);
+    if (twice_area == 0) return;  // zero area after snapping
+    const bool counter_clockwise = twice_area > 0;
     // Front faces are counter-clockwise (glFrontFace(GL_CCW)): back culling drops clockwise ones.
-    if (ctx.state.cull == CullMode::back && !edges->counter_clockwise) return;
-    if (ctx.state.cull == CullMode::front && edges->counter_clockwise) return;
-    PixelRect bounds = intersect(raster_bounds(edges->bounds, ctx.grid), ctx.grid.scissor);
+    if (ctx.state.cull == CullMode::back && !counter_clockwise) return;
+    if (ctx.state.cull == CullMode::front && counter_clockwise) return;
+    const PixelRect bounds = intersect(raster_bounds(centre_bounds(s, bits), ctx.grid), ctx.grid.scissor);
     if (bounds.empty()) return;
 
     std::uint32_t index;
     SetupTriangle<V>& t = store_triangle<V>(out, index);
-    t.edges = *edges;
+    set_edge_functions(s, counter_clockwise, t.edges);
+    t.edges.twice_area = counter_clockwise ? twice_area : -twice_area;
+    t.edges.counter_clockwise = counter_clockwise;
     t.edges.bounds = bounds;
+    t.edges.subpixel_bits = bits;
+    const int tiny_tile = tiny_triangle_tile(ctx.grid, bounds);
+    const bool tiny = tiny_tile >= 0;
+    t.quad_masks = tiny ? tiny_quad_masks(t.edges, bounds) : 0;
+    if (tiny && t.quad_masks == 0) {
+        out.triangles.pop_back();
+        ++out.bin_counts.tiny_empty;
+        return;
+    }
     t.inv_twice_area = 1.0 / static_cast<double>(t.edges.twice_area);
     for (int i = 0; i < 3; ++i) t.inv_w[i] = v[i]->inv_w;
     t.z = attribute_plane(v[0]->z, v[1]->z, v[2]->z);
@@ -182,7 +201,11 @@ void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const Projec
     t.flat = flat;
     t.primitive_id = primitive_id;
 
-    bin_triangle(ctx.grid, t.edges, index, out);
+    if (tiny) {
+        bin_tiny_triangle(tiny_tile, index, out);
+    } else {
+        bin_triangle(ctx.grid, t.edges, index, out);
+    }
 }
 
 // Clips one assembled (post-geometry-stage) triangle and hands the pieces to setup.

@@ -22,6 +22,7 @@
 // share an edge see it with opposite (A, B), so exactly one of them owns each sample on it.
 // Implemented as a bias: a sample is covered iff E_i + bias_i >= 0 for all i, with
 // bias = 0 on inclusive and −1 on exclusive edges.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -53,7 +54,51 @@ struct TriangleEdges {
 };
 
 // Builds the edge functions. Returns nullopt for a zero-area triangle (it covers nothing).
+// The steps below, in this order (the primitive stage calls them one by one, so that it can
+// reject a triangle by its orientation or its bounds before it computes any edge function).
 std::optional<TriangleEdges> setup_triangle(const std::array<SnappedVertex, 3>& v, int subpixel_bits);
+
+// 1. Snapped vertices shifted by half a pixel, −2^(bits−1): pixel centres become multiples of 2^bits.
+inline std::array<SnappedVertex, 3> to_centre_grid(const std::array<SnappedVertex, 3>& v, int subpixel_bits) {
+    const std::int64_t half = std::int64_t{1} << (subpixel_bits - 1);
+    return {{{v[0].x - half, v[0].y - half}, {v[1].x - half, v[1].y - half}, {v[2].x - half, v[2].y - half}}};
+}
+
+// 2. Twice the signed area, (v1 − v0) × (v2 − v0): > 0 counter-clockwise, 0 degenerate.
+inline std::int64_t twice_signed_area(const std::array<SnappedVertex, 3>& v) {
+    return (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
+}
+
+// 3. The pixels X, Y whose centre X·2^bits, Y·2^bits lies within [min, max] of the shifted
+//    coordinates `v` (arithmetic shifts: floor for negative values too).
+inline PixelRect centre_bounds(const std::array<SnappedVertex, 3>& v, int subpixel_bits) {
+    const std::int64_t one = std::int64_t{1} << subpixel_bits;
+    const std::int64_t min_x = std::min({v[0].x, v[1].x, v[2].x}), max_x = std::max({v[0].x, v[1].x, v[2].x});
+    const std::int64_t min_y = std::min({v[0].y, v[1].y, v[2].y}), max_y = std::max({v[0].y, v[1].y, v[2].y});
+    return {static_cast<int>((min_x + one - 1) >> subpixel_bits), static_cast<int>((min_y + one - 1) >> subpixel_bits),
+            static_cast<int>(max_x >> subpixel_bits) + 1, static_cast<int>(max_y >> subpixel_bits) + 1};
+}
+
+// 4. The three edge functions of the shifted vertices `v`, negated when the triangle is
+//    clockwise (twice_signed_area < 0), with the fill rule's bias; the other members of `t`
+//    are the caller's.
+inline void set_edge_functions(const std::array<SnappedVertex, 3>& v, bool counter_clockwise, TriangleEdges& t) {
+    for (int i = 0; i < 3; ++i) {
+        const SnappedVertex& a = v[i == 2 ? 0 : i + 1];
+        const SnappedVertex& b = v[i == 0 ? 2 : i - 1];
+        std::int64_t ea = a.y - b.y, eb = b.x - a.x, ec = a.x * b.y - b.x * a.y;
+        if (!counter_clockwise) {
+            ea = -ea;
+            eb = -eb;
+            ec = -ec;
+        }
+        EdgeFunction& e = t.edge[i];
+        e.a = ea;
+        e.b = eb;
+        e.c = ec;
+        e.bias = (ea > 0 || (ea == 0 && eb > 0)) ? 0 : -1;
+    }
+}
 
 // True when the sample at the centre of pixel (x, y) is covered (fill rule included).
 bool covers_pixel(const TriangleEdges& t, int x, int y);

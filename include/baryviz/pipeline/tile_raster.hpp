@@ -302,6 +302,17 @@ inline unsigned quad_coverage_from_spans(const Span& lower, const Span& upper, i
 template <bool General, class V, class FS>
 void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, FragmentOps& ops, const FS& fs,
                        std::array<Fragment<V>, kQuadLanes>& quad) {
+    if (t.quad_masks != 0) {
+        // A tiny triangle (bin.hpp, tiny_quad_masks): its quads' lanes, found by setup, in the
+        // order of the loops below; its bounds are r (they lie in this tile, its only one).
+        const int x0 = quad_origin(t.edges.bounds.x0), y0 = quad_origin(t.edges.bounds.y0);
+        for (int k = 0; k < 4; ++k) {
+            const unsigned mask = (t.quad_masks >> (4 * k)) & kAllLanes;
+            const int x = x0 + 2 * (k & 1), y = y0 + 2 * (k >> 1);
+            if (mask != 0) shade_quad<General>(t, x, y, mask, ops, fs, quad);
+        }
+        return;
+    }
     const PixelRect r = intersect(t.edges.bounds, tile);
     if (r.empty()) return;
     if ((r.x1 - r.x0) <= kSmallTriangleMaxSide && (r.y1 - r.y0) <= kSmallTriangleMaxSide) {
