@@ -5,6 +5,8 @@
 // against scalar path (RenderState::lane_shading), byte for byte on a 32-bit float target.
 #include "baryviz/pipeline/draw.hpp"
 #include "baryviz/pipeline/fragment_lanes.hpp"
+#include "baryviz/pipeline/lane_interpolation.hpp"
+#include "baryviz/pipeline/tile_raster.hpp"
 
 #include <doctest/doctest.h>
 
@@ -309,4 +311,55 @@ TEST_CASE("where the lane path does not apply the scalar operator runs: stencil,
     // The stencil test passes everything (GL_ALWAYS by default): the same image either way.
     CHECK(same_bits(stencil.color, plain.color));
     CHECK(draw_probe(scene, state, 96, 4).lane_calls == 0);
+}
+
+TEST_CASE("quad interpolation equals the scalar barycentrics and attributes in every lane, the d <= 0 fallback too") {
+    using V = ShaderVertex<Probe, Linear, Tint>;  // 4 smooth floats, 1 noperspective
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<std::int64_t> coord(0, 64 << 8);
+    std::uniform_real_distribution<float> attribute(-10.0f, 10.0f), w(0.5f, 4.0f);
+    long long lanes = 0, fallbacks = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        const std::array<SnappedVertex, 3> v = {SnappedVertex{coord(rng), coord(rng)}, SnappedVertex{coord(rng), coord(rng)},
+                                                SnappedVertex{coord(rng), coord(rng)}};
+        const std::optional<TriangleEdges> edges = setup_triangle(v, 8);
+        if (!edges) continue;
+        detail::SetupTriangle<V> t{};
+        t.edges = *edges;
+        t.inv_twice_area = 1.0 / static_cast<double>(edges->twice_area);
+        // One vertex close to w = 0 in a third of the triangles: helper lanes beyond the opposite
+        // edge then have sum lambda_i / w_i <= 0 (the fallback to lambda).
+        const bool near_zero = trial % 3 == 0;
+        for (int i = 0; i < 3; ++i) t.inv_w[static_cast<std::size_t>(i)] = 1.0 / (near_zero && i == 0 ? 1e-3 : w(rng));
+        t.z = attribute_plane(attribute(rng) * 0.1f, attribute(rng) * 0.1f, attribute(rng) * 0.1f);
+        for (auto& plane : t.attributes) plane = attribute_plane(attribute(rng), attribute(rng), attribute(rng));
+        // Quads over the bounds and a margin of helper lanes around them.
+        for (int y = detail::quad_origin(edges->bounds.y0 - 4); y < edges->bounds.y1 + 4; y += 2) {
+            for (int x = detail::quad_origin(edges->bounds.x0 - 4); x < edges->bounds.x1 + 4; x += 2) {
+                const detail::QuadScreen screen = detail::quad_screen(t, x, y);
+                FragmentLanes<V> f;
+                detail::interpolate_quad(t, x, y, 0x5u, screen, f);
+                for (int l = 0; l < 4; ++l) {
+                    const int px = x + (l & 1), py = y + (l >> 1);
+                    const SampleBarycentrics b = barycentrics_from_edges(edge_values_at_pixel(t.edges, px, py), t.inv_twice_area, t.inv_w);
+                    if (!(b.inv_w > 0.0)) ++fallbacks;
+                    const float z = detail::sample_depth(t, b.screen[1], b.screen[2]);
+                    bool same = same_float(screen.z[l], z) && same_float(f.frag_coord.w[l], static_cast<float>(b.inv_w)) &&
+                                same_float(f.frag_coord.x[l], static_cast<float>(px) + 0.5f) &&
+                                same_float(f.frag_coord.y[l], static_cast<float>(py) + 0.5f) &&
+                                same_float(f.barycentric.y[l], static_cast<float>(b.perspective[1])) &&
+                                same_float(f.barycentric_noperspective.z[l], static_cast<float>(b.screen[2]));
+                    for (std::size_t k = 0; k < 4; ++k) {
+                        same = same && same_float(f.smooth[k][l], evaluate(t.attributes[k], b.perspective[1], b.perspective[2]));
+                    }
+                    same = same && same_float(f.noperspective[0][l], evaluate(t.attributes[4], b.screen[1], b.screen[2]));
+                    CHECK(same);
+                    ++lanes;
+                }
+                CHECK(f.helper == 0xAu);  // the lanes not in `written` (0x5)
+            }
+        }
+    }
+    CHECK(lanes > 100000);
+    CHECK(fallbacks > 100);
 }

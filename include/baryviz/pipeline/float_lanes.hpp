@@ -46,7 +46,11 @@ struct LaneMask {
 
     // Bit i set when lane i is true.
     unsigned bits() const {
+#if defined(__SSE2__)
+        return static_cast<unsigned>(_mm_movemask_ps(reinterpret_cast<__m128>(v)));
+#else
         return (v[0] ? 1u : 0u) | (v[1] ? 2u : 0u) | (v[2] ? 4u : 0u) | (v[3] ? 8u : 0u);
+#endif
     }
     friend LaneMask operator&(LaneMask a, LaneMask b) { return {a.v & b.v}; }
     friend LaneMask operator|(LaneMask a, LaneMask b) { return {a.v | b.v}; }

@@ -18,6 +18,11 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace baryviz::detail {
 
@@ -33,6 +38,18 @@ inline FloatLanes to_float_lanes(const DoubleLanes& d) { return FloatLanes(__bui
 inline void select_double(const Int64Lanes& m, const DoubleLanes& a, const DoubleLanes& b, DoubleLanes& out) {
     const Int64Lanes blended = (m & reinterpret_cast<Int64Lanes>(a)) | (~m & reinterpret_cast<Int64Lanes>(b));
     out = reinterpret_cast<DoubleLanes>(blended);
+}
+
+// Whether every lane of d is > 0 (false for a NaN lane).
+inline bool all_positive(const DoubleLanes& d) {
+#if defined(__SSE2__)
+    __m128d half[2];
+    std::memcpy(half, &d, sizeof(half));
+    const __m128d zero = _mm_setzero_pd();
+    return (_mm_movemask_pd(_mm_cmpgt_pd(half[0], zero)) & _mm_movemask_pd(_mm_cmpgt_pd(half[1], zero))) == 3;
+#else
+    return d[0] > 0.0 && d[1] > 0.0 && d[2] > 0.0 && d[3] > 0.0;
+#endif
 }
 
 // Edge function e at the centres of the quad whose lane 0 is pixel (x, y) (edge_values_at_pixel),
@@ -73,9 +90,14 @@ void interpolate_quad(const SetupTriangle<V>& t, int x, int y, unsigned written,
     const std::array<DoubleLanes, 3> q = {l[0] * t.inv_w[0], l[1] * t.inv_w[1], l[2] * t.inv_w[2]};
     const DoubleLanes d = q[0] + q[1] + q[2];
     const DoubleLanes inv_d = 1.0 / d;
-    const Int64Lanes positive = d > 0.0;
     std::array<DoubleLanes, 3> mu;
-    for (int i = 0; i < 3; ++i) select_double(positive, q[i] * inv_d, l[i], mu[i]);
+    for (int i = 0; i < 3; ++i) mu[i] = q[i] * inv_d;
+    // The fallback to λ (interpolation.hpp) happens only in helper lanes near w = 0: blended in
+    // only then (every lane's blend cost the phong frame 5% of its instructions).
+    if (!all_positive(d)) [[unlikely]] {
+        const Int64Lanes positive = d > 0.0;
+        for (int i = 0; i < 3; ++i) select_double(positive, mu[i], l[i], mu[i]);
+    }
     for (std::size_t k = 0; k < ns; ++k) {
         const AttributePlane& p = t.attributes[k];
         f.smooth[k] = to_float_lanes(p.base + mu[1] * p.delta1 + mu[2] * p.delta2);
