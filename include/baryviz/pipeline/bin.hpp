@@ -18,6 +18,9 @@
 //     2 × 2 quads of one tile has its up to 16 pixel centres tested once by setup -- dropped
 //     when none is covered (counted as tiny_empty), else binned with its quads' lane masks
 //     (SetupTriangle::quad_masks; counted as tiny), which the raster stage shades untested;
+//   * full tiles (bin entries: kBinFullTile): a tile whose every pixel centre within the
+//     triangle's bounds is covered is binned with that verdict, and the raster stage shades its
+//     quads with the lanes in the tile and the bounds, testing no edge (rasterize_in_tile);
 //   * reading: for_each_binned_triangle, a tile's triangles across a batch in submission order
 //     (raster stage);
 //   * multisampled framebuffers (TileGrid::sample_margin = 1): a triangle's bounds are widened
@@ -28,8 +31,7 @@
 //   * set triangles up or cull them (primitive.hpp), nor rasterize them (tile_raster.hpp);
 //   * own memory: the triangles and bins live in a ChunkScratch (draw_scratch.hpp), reused
 //     from draw to draw;
-//   * use the "full" verdict: a fully covered tile is rasterized like a partial one (its
-//     coverage is still tested per quad); it is only counted for now;
+//   * mark full tiles on a multisampled grid (the multisample raster path tests every sample);
 //   * test a triangle that is not tiny and whose bounds lie in one tile: it is binned there
 //     untested (the tile's rasterize_in_tile tests its quads anyway), counted as single_tile.
 //
@@ -49,6 +51,7 @@
 #include "baryviz/pipeline/render_state.hpp"
 #include "baryviz/pipeline/setup.hpp"
 #include "baryviz/pipeline/shader.hpp"
+#include "baryviz/util/error.hpp"
 
 #include <algorithm>
 #include <array>
@@ -56,6 +59,8 @@
 #include <climits>
 #include <cstdint>
 #include <span>
+#include <string>
+#include <type_traits>
 
 namespace baryviz::detail {
 
@@ -155,11 +160,27 @@ inline void begin_chunk(ChunkScratch& chunk) {
     chunk.bins.clear();
 }
 
+// A bin entry (ChunkBins::triangles): the triangle's chunk-local index in bits 0-30, and in
+// bit 31 the binner's verdict that the tile is FULL -- every pixel centre of the tile within the
+// triangle's bounds is covered (classify_tile) -- so that the raster stage shades its quads
+// without testing an edge (rasterize_in_tile). Set on single-sample grids only (the multisample
+// raster path tests every sample, and reads the index alone).
+inline constexpr std::uint32_t kBinFullTile = 1u << 31;
+inline constexpr std::uint32_t kBinIndexMask = kBinFullTile - 1u;
+
 // Appends a triangle to the chunk's store; `index` receives its chunk-local index for binning.
+// The primitive stage keeps a chunk within 2^31 triangles (process_chunk: throw_chunk_overflow).
 template <class V>
 SetupTriangle<V>& store_triangle(ChunkScratch& chunk, std::uint32_t& index) {
     index = static_cast<std::uint32_t>(chunk.triangles.size());
     return chunk.triangles.emplace_back<SetupTriangle<V>>();
+}
+
+// A chunk's triangles past kBinIndexMask: a geometry stage emitting some two million triangles
+// per input one (their store would need hundreds of GiB first). Out of line and cold: checked
+// once per emitted triangle.
+[[noreturn, gnu::noinline, gnu::cold]] inline void throw_chunk_overflow() {
+    throw InputError("draw: more than 2^31 triangles in one chunk of " + std::to_string(kChunkTriangles) + " primitives");
 }
 
 enum class TileCoverage { outside, partial, full };
@@ -223,12 +244,16 @@ inline void bin_triangle(const TileGrid& grid, const TriangleEdges& edges, std::
     for (int ty = ty0; ty <= ty1; ++ty) {
         for (int tx = tx0; tx <= tx1; ++tx) {
             const PixelRect r = intersect({tx * ts, ty * ts, (tx + 1) * ts, (ty + 1) * ts}, bounds);
+            std::uint32_t entry = index;
             switch (grid.sample_margin == 0 ? classify_tile(edges, r) : classify_tile_samples(edges, r)) {
             case TileCoverage::outside: ++counts.outside; continue;
             case TileCoverage::partial: ++counts.partial; break;
-            case TileCoverage::full: ++counts.full; break;
+            case TileCoverage::full:
+                ++counts.full;
+                if (grid.sample_margin == 0) entry |= kBinFullTile;
+                break;
             }
-            chunk.bins.add(static_cast<std::uint32_t>(ty * grid.columns + tx), index);
+            chunk.bins.add(static_cast<std::uint32_t>(ty * grid.columns + tx), entry);
         }
     }
     chunk.bin_counts += counts;
@@ -299,15 +324,23 @@ inline void finish_chunk(ChunkScratch& chunk, const TileGrid& grid) { chunk.bins
 
 // --- Reading the bins (raster stage) ----------------------------------------------------------
 
-// Calls f(const SetupTriangle<V>&) for every triangle binned into `tile_index` by the batch's
-// chunks, in submission order.
+// Calls f(const SetupTriangle<V>&, std::uint32_t entry) -- or f(const SetupTriangle<V>&) when
+// f takes one argument -- for every triangle binned into `tile_index` by the batch's chunks, in
+// submission order; `entry` is its bin entry, whose kBinFullTile bit says the tile is full for
+// it (passed whole: testing the bit where it is needed, after the tiny triangles, costs S1 one
+// instruction a triangle less than a bool made here).
 template <class V, class F>
 void for_each_binned_triangle(std::span<const ChunkScratch> batch, int tile_index, F&& f) {
     for (const ChunkScratch& chunk : batch) {
         const SetupTriangle<V>* const triangles = chunk.triangles.data<SetupTriangle<V>>();
         const std::uint32_t* const bin = chunk.bins.triangles.data();
         for (std::uint32_t i = chunk.bins.offsets[tile_index]; i < chunk.bins.offsets[tile_index + 1]; ++i) {
-            f(triangles[bin[i]]);
+            const std::uint32_t entry = bin[i];
+            if constexpr (std::is_invocable_v<F&, const SetupTriangle<V>&, std::uint32_t>) {
+                f(triangles[entry & kBinIndexMask], entry);
+            } else {
+                f(triangles[entry & kBinIndexMask]);
+            }
         }
     }
 }

@@ -260,6 +260,9 @@ void process_chunk(const PrimitiveContext<typename GS::Output>& ctx, const GS& g
                    std::span<const std::uint32_t> indices, const VOut* shaded, const ProjectedVertex* projected,
                    long long begin, long long end, ChunkScratch& chunk) {
     using GOut = typename GS::Output;
+    // Without a geometry stage a chunk stores at most kMaxClipPolygonVertices − 2 triangles per
+    // primitive, which its bin entries can index (bin.hpp, kBinIndexMask).
+    static_assert(kChunkTriangles * (kMaxClipPolygonVertices - 2) <= kBinIndexMask);
     // Without a geometry stage every position is the vertex stage's, already classified.
     constexpr bool pass_through = std::is_same_v<GS, PassThroughGeometry<VOut>>;
     begin_chunk(chunk);
@@ -274,6 +277,8 @@ void process_chunk(const PrimitiveContext<typename GS::Output>& ctx, const GS& g
             emitter.reset();
             geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
             for (const auto& out : emitter.triangles()) {
+                // Room for every piece clipping may make of it (bin.hpp: kBinIndexMask).
+                if (chunk.triangles.size() > kBinIndexMask - kMaxClipPolygonVertices) [[unlikely]] throw_chunk_overflow();
                 // An emitted vertex whose position is bit for bit an input's reuses its classification.
                 std::array<const ProjectedVertex*, 3> known{};
                 for (int j = 0; j < 3; ++j) {

@@ -297,11 +297,14 @@ inline unsigned quad_coverage_from_spans(const Span& lower, const Span& upper, i
 
 // Rasterizes one triangle inside one tile: rows bottom to top, quads left to right. Small
 // triangles test each quad of their bounding box directly; larger ones solve each row's span
-// (raster.hpp). Both are the same exact integer test, so they cover the same pixels. `General`:
-// as for shade_quad_as, FragmentOps::general() of `ops`.
+// (raster.hpp). Both are the same exact integer test, so they cover the same pixels. A tiny
+// triangle's quads come from setup (bin.hpp, tiny_quad_masks); in a full tile (`bin_entry` has
+// bin.hpp's kBinFullTile: every centre of r covered) each quad's lanes are those in r, which is
+// what either test gives there, in the same order. `General`: as for shade_quad_as,
+// FragmentOps::general() of `ops`.
 template <bool General, class V, class FS>
-void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, FragmentOps& ops, const FS& fs,
-                       std::array<Fragment<V>, kQuadLanes>& quad) {
+void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, std::uint32_t bin_entry, FragmentOps& ops,
+                       const FS& fs, std::array<Fragment<V>, kQuadLanes>& quad) {
     if (t.quad_masks != 0) {
         // A tiny triangle (bin.hpp, tiny_quad_masks): its quads' lanes, found by setup, in the
         // order of the loops below; its bounds are r (they lie in this tile, its only one).
@@ -315,6 +318,16 @@ void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, Fragmen
     }
     const PixelRect r = intersect(t.edges.bounds, tile);
     if (r.empty()) return;
+    if (bin_entry & kBinFullTile) {
+        for (int y = quad_origin(r.y0); y < r.y1; y += 2) {
+            const unsigned rows = (y >= r.y0 ? kBottomRowLanes : 0u) | (y + 1 < r.y1 ? kTopRowLanes : 0u);
+            for (int x = quad_origin(r.x0); x < r.x1; x += 2) {
+                const unsigned mask = rows & ((x >= r.x0 ? kLeftColumnLanes : 0u) | (x + 1 < r.x1 ? kRightColumnLanes : 0u));
+                shade_quad<General>(t, x, y, mask, ops, fs, quad);
+            }
+        }
+        return;
+    }
     if ((r.x1 - r.x0) <= kSmallTriangleMaxSide && (r.y1 - r.y0) <= kSmallTriangleMaxSide) {
         for (int y = quad_origin(r.y0); y < r.y1; y += 2) {
             for (int x = quad_origin(r.x0); x < r.x1; x += 2) {
@@ -598,11 +611,11 @@ void rasterize_tile(const TileGrid& grid, int tile_index, std::span<const ChunkS
     FragmentOps ops(fb, state, ShaderTestTraits{fragment_shader_writes_depth<FS>(), fragment_shader_early_fragment_tests<FS>()});
     std::array<Fragment<V>, kQuadLanes> quad{};
     // The raster path is chosen per triangle, so no quad of the default path tests it.
-    for_each_binned_triangle<V>(batch, tile_index, [&](const SetupTriangle<V>& t) {
+    for_each_binned_triangle<V>(batch, tile_index, [&](const SetupTriangle<V>& t, std::uint32_t bin_entry) {
         if (ops.general()) [[unlikely]] {
-            rasterize_in_tile<true>(t, tile, ops, fragment_shader, quad);
+            rasterize_in_tile<true>(t, tile, bin_entry, ops, fragment_shader, quad);
         } else {
-            rasterize_in_tile<false>(t, tile, ops, fragment_shader, quad);
+            rasterize_in_tile<false>(t, tile, bin_entry, ops, fragment_shader, quad);
         }
     });
 }
