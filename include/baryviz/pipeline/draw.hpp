@@ -53,6 +53,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <span>
@@ -72,11 +73,26 @@ inline void check_indices(std::span<const std::uint32_t> indices, std::size_t ve
     if (indices.size() % 3 != 0) {
         throw InputError("draw: index count " + std::to_string(indices.size()) + " is not a multiple of 3");
     }
+    if (vertex_count > UINT32_MAX) return;  // every 32-bit index is in range
+    const auto limit = static_cast<std::uint32_t>(vertex_count);
     const long long index_count = static_cast<long long>(indices.size());
+    // In blocks of 256: a branch-free OR over the block, which GCC vectorizes, and only in a
+    // block with a bad index the search for its first (S1's 3.9M indices: 35.4M -> 9.4M Ir).
+    constexpr long long kBlock = 256;
+    const long long blocks = (index_count + kBlock - 1) / kBlock;
     long long first_bad = index_count;
 #pragma omp parallel for schedule(static) num_threads(threads) reduction(min : first_bad)
-    for (long long i = 0; i < index_count; ++i) {
-        if (indices[i] >= vertex_count) first_bad = std::min(first_bad, i);
+    for (long long b = 0; b < blocks; ++b) {
+        const long long begin = b * kBlock, end = std::min(index_count, begin + kBlock);
+        unsigned bad = 0;
+        for (long long i = begin; i < end; ++i) bad |= indices[i] >= limit ? 1u : 0u;
+        if (bad == 0) continue;
+        for (long long i = begin; i < end; ++i) {
+            if (indices[i] >= limit) {
+                first_bad = std::min(first_bad, i);
+                break;
+            }
+        }
     }
     if (first_bad < index_count) {
         throw InputError("draw: index " + std::to_string(indices[first_bad]) + " at position " +
