@@ -142,14 +142,17 @@ template <class F>
 using fragment_value_t = typename fragment_value<F>::type;
 
 // --- Derivatives across the quad's lanes (shader.hpp's dFdxFine, dFdyFine, fwidth) ------------
-// Lane i's fine dFdx is v[(i & 2) | 1] − v[i & 2], its dFdy v[(i & 1) | 2] − v[i & 1]: the same
-// subtraction, of the same two values, as the scalar quad's.
-inline FloatLanes dFdx(FloatLanes v) {
-    return FloatLanes(__builtin_shufflevector(v.v, v.v, 1, 1, 3, 3) - __builtin_shufflevector(v.v, v.v, 0, 0, 2, 2));
-}
-inline FloatLanes dFdy(FloatLanes v) {
-    return FloatLanes(__builtin_shufflevector(v.v, v.v, 2, 3, 2, 3) - __builtin_shufflevector(v.v, v.v, 0, 1, 0, 1));
-}
+// The value each lane's fine derivatives read: in lane i, v at the right (x + 1) and left (x)
+// fragment of lane i's row, v[(i & 2) | 1] and v[i & 2], and at the top (y + 1) and bottom (y)
+// fragment of its column, v[(i & 1) | 2] and v[i & 1].
+inline FloatLanes row_right(FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 1, 1, 3, 3)); }
+inline FloatLanes row_left(FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 0, 0, 2, 2)); }
+inline FloatLanes column_top(FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 2, 3, 2, 3)); }
+inline FloatLanes column_bottom(FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 0, 1, 0, 1)); }
+
+// Lane i's fine dFdx and dFdy: the same subtraction, of the same two values, as the scalar quad's.
+inline FloatLanes dFdx(FloatLanes v) { return row_right(v) - row_left(v); }
+inline FloatLanes dFdy(FloatLanes v) { return column_top(v) - column_bottom(v); }
 // fwidth = |dFdx| + |dFdy| with shader.hpp's two absolute values: std::abs for a float (the sign
 // bit cleared), glm::abs for a vector (x >= 0 ? x : −x, which keeps −0.0 and flips a NaN's sign).
 inline FloatLanes fwidth(FloatLanes v) { return lane_abs(dFdx(v)) + lane_abs(dFdy(v)); }

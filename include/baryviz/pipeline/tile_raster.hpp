@@ -8,13 +8,17 @@
 //   * per triangle, finds the covered 2×2 quads of the tile, rows bottom to top and quads left
 //     to right: small triangles by testing each quad of their bounding box, larger ones by
 //     solving each row's exact span (raster.hpp) -- the same integer test, the same pixels;
+//     a tiny triangle's quads come from setup (bin.hpp, tiny_quad_masks), and a fully covered
+//     tile's quads (kBinFullTile) are shaded untested;
 //   * per quad, when the draw's tests run early (fragment_ops.hpp, TestTiming): the stencil
 //     and depth tests of the covered lanes on the window depth alone, then barycentrics and
 //     varyings for the lanes that need them (interpolation.hpp; helper lanes too when the
 //     shader takes derivatives), then the shader on each covered lane that passed, then the
 //     writes of the fragments it kept; when they run late: the interpolation and the shader of
 //     every covered lane, then the tests (on the depth the shader wrote, if it writes
-//     gl_FragDepth) and writes of the fragments it kept.
+//     gl_FragDepth) and writes of the fragments it kept; a lane-parallel shader on the default
+//     path (fragment_lanes.hpp) has the quad's four lanes interpolated and shaded in one call
+//     (shade_quad_lanes), with the same values in every lane;
 //   * on a multisampled framebuffer (Framebuffer::multisampled, chosen once per tile task, so
 //     the single-sample path's code is the same as without it): coverage per sample
 //     (multisample.hpp: the same edge functions and fill rule at each snapped sample position),

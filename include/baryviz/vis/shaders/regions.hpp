@@ -139,10 +139,10 @@ FloatLanes region_border_distance(const FragmentLanes<V>& f, CornerLanes winner,
     const LaneVec3 c = smooth_varying(f, &RegionVaryings::coords);
     const auto shuffled = [&](auto pick) { return LaneVec3(pick(c.x), pick(c.y), pick(c.z)); };
     const auto gap = [&](const LaneVec3& q) { return component(q, winner) - component(q, other); };
-    const LaneVec3 right = shuffled([](FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 1, 1, 3, 3)); });
-    const LaneVec3 left = shuffled([](FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 0, 0, 2, 2)); });
-    const LaneVec3 top = shuffled([](FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 2, 3, 2, 3)); });
-    const LaneVec3 bottom = shuffled([](FloatLanes v) { return FloatLanes(__builtin_shufflevector(v.v, v.v, 0, 1, 0, 1)); });
+    const LaneVec3 right = shuffled([](FloatLanes v) { return row_right(v); });
+    const LaneVec3 left = shuffled([](FloatLanes v) { return row_left(v); });
+    const LaneVec3 top = shuffled([](FloatLanes v) { return column_top(v); });
+    const LaneVec3 bottom = shuffled([](FloatLanes v) { return column_bottom(v); });
     const FloatLanes width = lane_abs(gap(right) - gap(left)) + lane_abs(gap(top) - gap(bottom));
     return pixel_distance(gap(c), width);
 }
