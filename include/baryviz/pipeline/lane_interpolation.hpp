@@ -53,7 +53,8 @@ inline bool all_positive(const DoubleLanes& d) {
 }
 
 // Edge function e at the centres of the quad whose lane 0 is pixel (x, y) (edge_values_at_pixel),
-// converted to double (exactly: |E| < 2^53 wherever coverage does not overflow).
+// each lane's 64-bit value converted to double as barycentrics_from_edges converts it (one
+// rounding to nearest, exact below 2^53): the conversion, not a sum of converted steps.
 inline void quad_edge_values(const EdgeFunction& e, int x, int y, int bits, DoubleLanes& out) {
     const std::int64_t px = std::int64_t{x} << bits, py = std::int64_t{y} << bits;
     const std::int64_t one = std::int64_t{1} << bits;
