@@ -107,8 +107,13 @@ struct BinCounts {
     bool operator==(const BinCounts&) const = default;
 };
 
-// One chunk's working memory: its setup triangles and their bins.
-struct ChunkScratch {
+// One chunk's working memory: its setup triangles and their bins. Chunks are filled by
+// different threads side by side (draw.hpp's primitive stage, dynamic schedule), and each
+// appends to its own arrays and counts, so each chunk has cache lines of its own: packed, two
+// neighbours' vector ends and counts shared a line, and S4's setup and binning took 2.5 times
+// the CPU time at 2 threads than at 1. 128 bytes, as two lines: Intel's spatial prefetcher
+// fetches lines in pairs.
+struct alignas(128) ChunkScratch {
     ScratchArray triangles;
     ChunkBins bins;
     BinCounts bin_counts;  // accumulates across draws; not emptied by begin_chunk (bin.hpp)
