@@ -147,6 +147,35 @@ TEST_CASE("the geometry stage can emit zero, one or two triangles per input tria
     CHECK(n2 < 2 * n1);        // the copy is partly clipped by the viewport's right edge
 }
 
+TEST_CASE("the emitter assembles strips as GL does: odd strip triangles swap their first two vertices, each strip on its own") {
+    // Vertices tagged by their x: strip A = 0..4, strip B = 10..13, then a strip of two (no triangle).
+    Emitter<ShaderVertex<>> emitter;
+    const auto emit = [&](float tag) {
+        ShaderVertex<> v;
+        v.position = {tag, 0.0f, 0.0f, 1.0f};
+        emitter.emit_vertex(v);
+    };
+    for (int i = 0; i < 5; ++i) emit(float(i));
+    emitter.end_primitive();
+    for (int i = 10; i < 14; ++i) emit(float(i));
+    emitter.end_primitive();
+    emit(20.0f);
+    emit(21.0f);
+    const std::vector<std::array<float, 3>> expected = {{0, 1, 2}, {2, 1, 3}, {2, 3, 4}, {10, 11, 12}, {12, 11, 13}};
+    REQUIRE(emitter.triangle_count() == expected.size());
+    for (std::size_t t = 0; t < expected.size(); ++t) {
+        const auto vertices = emitter.triangle(t);
+        for (int j = 0; j < 3; ++j) CHECK(vertices[j]->position.x == expected[t][j]);
+    }
+    emitter.reset();
+    CHECK(emitter.triangle_count() == 0);
+    emit(1.0f);
+    emit(2.0f);
+    emit(3.0f);  // a new strip after reset starts at its first vertex
+    REQUIRE(emitter.triangle_count() == 1);
+    CHECK(emitter.triangle(0)[0]->position.x == 1.0f);
+}
+
 TEST_CASE("listing 3 and 4 of the thesis: wedge colours through the geometry stage give a max diagram") {
     const int size = 64;
     const glm::vec4 red(1, 0, 0, 1), green(0, 1, 0, 1), blue(0, 0, 1, 1);

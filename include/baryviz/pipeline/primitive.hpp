@@ -211,20 +211,20 @@ void setup_and_bin(const PrimitiveContext<V>& ctx, const std::array<const Projec
 // Clips one assembled (post-geometry-stage) triangle and hands the pieces to setup.
 // `projected` holds its vertices' classification when the vertex stage computed it already.
 template <class V>
-void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<V, 3>& tri, std::uint32_t primitive_id,
+void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<const V*, 3>& tri, std::uint32_t primitive_id,
                     ChunkScratch& out, std::array<const ProjectedVertex*, 3> projected = {}) {
     constexpr std::size_t N = attribute_count_v<V>;
     std::array<ProjectedVertex, 3> local;
     std::array<std::array<float, N>, 3> attributes;
     for (int i = 0; i < 3; ++i) {
         if (projected[i] == nullptr) {
-            local[i] = project_vertex(tri[i].position, ctx.planes, ctx.state);
+            local[i] = project_vertex(tri[i]->position, ctx.planes, ctx.state);
             projected[i] = &local[i];
         }
         if (projected[i]->outcode & kUnprojectable) return;  // e.g. a NaN or infinite position: nothing drawn
-        attributes[i] = pack_attributes(tri[i]);
+        attributes[i] = pack_attributes(*tri[i]);
     }
-    const typename V::Flat& flat = tri[2].flat;  // provoking vertex: the last one
+    const typename V::Flat& flat = tri[2]->flat;  // provoking vertex: the last one
     const unsigned all = projected[0]->outcode | projected[1]->outcode | projected[2]->outcode;
     // All three outside one same plane: nothing of the triangle is inside.
     if (projected[0]->outcode & projected[1]->outcode & projected[2]->outcode & kAllClipPlanes) return;
@@ -234,7 +234,7 @@ void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<V, 3>& tri,
     }
     ClipPolygon<N> polygon;
     polygon.count = 3;
-    for (int i = 0; i < 3; ++i) polygon.vertex[i] = {glm::dvec4(tri[i].position), attributes[i]};
+    for (int i = 0; i < 3; ++i) polygon.vertex[i] = {glm::dvec4(tri[i]->position), attributes[i]};
     clip_polygon(polygon, ctx.planes, all & kAllClipPlanes);
     for (int i = 1; i + 1 < polygon.count; ++i) {  // fan around vertex 0 keeps the winding
         const std::array<int, 3> k = {0, i, i + 1};
@@ -269,21 +269,29 @@ void process_chunk(const PrimitiveContext<typename GS::Output>& ctx, const GS& g
     Emitter<GOut> emitter;
     for (long long p = begin; p < end; ++p) {
         const std::uint32_t* const tri_indices = &indices[3 * p];
-        const std::array<VOut, 3> tri = {shaded[tri_indices[0]], shaded[tri_indices[1]], shaded[tri_indices[2]]};
         if constexpr (pass_through) {
-            clip_and_setup(ctx, tri, static_cast<std::uint32_t>(p), chunk,
+            clip_and_setup(ctx, {&shaded[tri_indices[0]], &shaded[tri_indices[1]], &shaded[tri_indices[2]]},
+                           static_cast<std::uint32_t>(p), chunk,
                            {&projected[tri_indices[0]], &projected[tri_indices[1]], &projected[tri_indices[2]]});
         } else {
+            const std::array<VOut, 3> tri = {shaded[tri_indices[0]], shaded[tri_indices[1]], shaded[tri_indices[2]]};
             emitter.reset();
             geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
-            for (const auto& out : emitter.triangles()) {
+            for (std::size_t e = 0; e < emitter.triangle_count(); ++e) {
+                const std::array<const GOut*, 3> out = emitter.triangle(e);
                 // Room for every piece clipping may make of it (bin.hpp: kBinIndexMask).
                 if (chunk.triangles.size() > kBinIndexMask - kMaxClipPolygonVertices) [[unlikely]] throw_chunk_overflow();
-                // An emitted vertex whose position is bit for bit an input's reuses its classification.
+                // An emitted vertex whose position is bit for bit an input's reuses its
+                // classification (equal bits project equally, so the first match will do;
+                // corner j is tried first, where a geometry shader usually keeps it).
                 std::array<const ProjectedVertex*, 3> known{};
                 for (int j = 0; j < 3; ++j) {
-                    for (int i = 0; i < 3; ++i) {
-                        if (same_bits(out[j].position, tri[i].position)) known[j] = &projected[tri_indices[i]];
+                    for (int n = 0; n < 3; ++n) {
+                        const int i = (j + n) % 3;
+                        if (same_bits(out[j]->position, tri[i].position)) {
+                            known[j] = &projected[tri_indices[i]];
+                            break;
+                        }
                     }
                 }
                 clip_and_setup(ctx, out, static_cast<std::uint32_t>(p), chunk, known);

@@ -264,28 +264,36 @@ template <class Vertex>
 class Emitter {
 public:
     void emit_vertex(const Vertex& v) {
-        strip_.push_back(v);
-        const std::size_t n = strip_.size();
-        if (n < 3) return;
-        const std::size_t k = n - 3;
-        if (k % 2 == 0) {
-            triangles_.push_back({strip_[k], strip_[k + 1], strip_[k + 2]});
+        vertices_.push_back(v);
+        const std::size_t last = vertices_.size() - 1;
+        if (last < strip_begin_ + 2) return;
+        const std::size_t k = last - 2;  // the triangle's first vertex; (k - strip_begin_) its index in the strip
+        if ((k - strip_begin_) % 2 == 0) {
+            triangles_.push_back({k, k + 1, k + 2});
         } else {
-            triangles_.push_back({strip_[k + 1], strip_[k], strip_[k + 2]});
+            triangles_.push_back({k + 1, k, k + 2});
         }
     }
-    void end_primitive() { strip_.clear(); }
+    void end_primitive() { strip_begin_ = vertices_.size(); }
 
-    // For the pipeline: the triangles emitted so far, and a reset between invocations.
-    const std::vector<std::array<Vertex, 3>>& triangles() const { return triangles_; }
+    // For the pipeline: the triangles emitted so far, in order, each as three vertices of this
+    // invocation (valid until the next emit_vertex or reset), and a reset between invocations.
+    // The vertices are stored once, however many strip triangles share them.
+    std::size_t triangle_count() const { return triangles_.size(); }
+    std::array<const Vertex*, 3> triangle(std::size_t i) const {
+        const std::array<std::size_t, 3>& t = triangles_[i];
+        return {&vertices_[t[0]], &vertices_[t[1]], &vertices_[t[2]]};
+    }
     void reset() {
-        strip_.clear();
+        vertices_.clear();
         triangles_.clear();
+        strip_begin_ = 0;
     }
 
 private:
-    std::vector<Vertex> strip_;
-    std::vector<std::array<Vertex, 3>> triangles_;
+    std::vector<Vertex> vertices_;  // every vertex emitted since reset(), all strips
+    std::vector<std::array<std::size_t, 3>> triangles_;  // indices into vertices_
+    std::size_t strip_begin_ = 0;  // the current strip's first vertex
 };
 
 // The default geometry stage: passes each triangle through unchanged.
