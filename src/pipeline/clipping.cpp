@@ -23,13 +23,4 @@ ClipPlanes make_clip_planes(const Viewport& viewport, int subpixel_bits) {
     p.plane[5] = {0.0, -1.0, 0.0, top};
     return p;
 }
-
-unsigned outcode(const ClipPlanes& planes, const glm::dvec4& p) {
-    unsigned code = 0;
-    for (int i = 0; i < kClipPlaneCount; ++i) {
-        if (glm::dot(planes.plane[i], p) < 0.0) code |= 1u << i;
-    }
-    return code;
-}
-
 }  // namespace baryviz

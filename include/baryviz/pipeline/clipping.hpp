@@ -37,8 +37,15 @@ struct ClipPlanes {
 // The near/far planes and the guard band of `viewport` at `subpixel_bits`.
 ClipPlanes make_clip_planes(const Viewport& viewport, int subpixel_bits);
 
-// Bit i set when `p` is outside plane i.
-unsigned outcode(const ClipPlanes& planes, const glm::dvec4& p);
+// Bit i set when `p` is outside plane i. Inline: it runs for every vertex (a call cost S4's
+// vertex stage 4% of its instructions).
+inline unsigned outcode(const ClipPlanes& planes, const glm::dvec4& p) {
+    unsigned code = 0;
+    for (int i = 0; i < kClipPlaneCount; ++i) {
+        if (glm::dot(planes.plane[i], p) < 0.0) code |= 1u << i;
+    }
+    return code;
+}
 
 template <std::size_t N>
 struct ClipVertex {
