@@ -64,7 +64,10 @@ std::unique_ptr<PreparedScene> prepare_scene(const SceneSpec& spec, const std::s
             p->mesh_source = "bumpy-sphere:6 (no horse.obj in " + mesh_dir + ")";
         }
     } else {
-        p->mesh = std::make_unique<Mesh>(make_shape(spec.mesh));
+        // The scaling series goes up to icosphere:9 (5.2M triangles), beyond the default limit
+        // for a built-in shape (4M, which guards the CLI against a typo); the bench's own shapes
+        // are known, so it allows 16M.
+        p->mesh = std::make_unique<Mesh>(make_shape(spec.mesh, 0, ShapeLimits{std::uint64_t{1} << 24}));
         p->mesh_source = spec.mesh;
     }
     orient_outward(*p->mesh);
