@@ -278,7 +278,8 @@ inline int tiny_triangle_tile(const TileGrid& grid, const PixelRect& b) {
 // (quad_origin(r.x0) + 2 (k & 1), quad_origin(r.y0) + 2 (k >> 1)), lane i of a quad its pixel
 // (x + (i & 1), y + (i >> 1)) (shader.hpp, Fragment::quad), so that k runs over the quads in the
 // raster stage's order (rows bottom to top, quads left to right); the lanes outside r are 0.
-// 0 when no centre is covered: setup then drops the triangle before binning it. Each centre of r is tested once, by covers_pixel's test
+// 0 when no centre is covered: setup then drops the triangle before binning it. Each centre of
+// r is tested once, by covers_pixel's test
 // (E_i + bias_i >= 0 for all i, read as: the sign bit of the three values' OR is clear), the
 // values stepped exactly from r's first pixel by a_i·2^bits per pixel right and b_i·2^bits per
 // pixel up. Limits: 64-bit values at pixels of the bounds, exact as covers_pixel's.

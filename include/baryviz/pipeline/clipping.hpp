@@ -37,8 +37,9 @@ struct ClipPlanes {
 // The near/far planes and the guard band of `viewport` at `subpixel_bits`.
 ClipPlanes make_clip_planes(const Viewport& viewport, int subpixel_bits);
 
-// Bit i set when `p` is outside plane i. Inline: it runs for every vertex (a call cost S4's
-// vertex stage 4% of its instructions).
+// Bit i set when `p` is outside plane i. Inline, as window_from_clip and snap_to_subpixel are:
+// they run for every vertex (out of line, the three cost S4's vertex stage 416M instead of 369M
+// instructions).
 inline unsigned outcode(const ClipPlanes& planes, const glm::dvec4& p) {
     unsigned code = 0;
     for (int i = 0; i < kClipPlaneCount; ++i) {

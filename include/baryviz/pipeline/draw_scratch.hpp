@@ -111,7 +111,7 @@ struct BinCounts {
 // different threads side by side (draw.hpp's primitive stage, dynamic schedule), and each
 // appends to its own arrays and counts, so each chunk has cache lines of its own: packed, two
 // neighbours' vector ends and counts shared a line, and S4's setup and binning took 2.5 times
-// the CPU time at 2 threads than at 1. 128 bytes, as two lines: Intel's spatial prefetcher
+// as much CPU time at 2 threads as at 1. 128 bytes, two lines: Intel's spatial prefetcher
 // fetches lines in pairs.
 struct alignas(128) ChunkScratch {
     ScratchArray triangles;

@@ -64,9 +64,9 @@ inline std::int64_t snap_to_subpixel(float v, int subpixel_bits) {
     // out rather than taken from the floating-point environment's rounding mode.
     const double scaled = static_cast<double>(v) * static_cast<double>(1 << subpixel_bits);
     if (std::fabs(scaled) < 0x1p52) [[likely]] {
-        // The same floor without libm's (a call on x86-64's baseline SSE2; 34 -> 26 Ir a call,
-        // two calls a vertex): truncation toward zero, exact below 2^52, then one step down
-        // for a negative non-integer.
+        // The same floor without libm's (a call on x86-64's baseline SSE2; 34 -> 26 Ir a snap
+        // when this function was out of line, two snaps a vertex): truncation toward zero,
+        // exact below 2^52, then one step down for a negative non-integer.
         auto r = static_cast<std::int64_t>(scaled);
         double below = static_cast<double>(r);
         if (below > scaled) {
