@@ -211,6 +211,8 @@ void add_render_options(ArgParser& p) {
              "64");
     p.flag("--scalar-shading", "shade one fragment at a time even where a mode's shader is lane-parallel (four "
                                "fragments per SIMD operation, the default): the same pixels, slower; for checking that");
+    p.flag("--baseline-isa", "rasterize with the baseline build of the raster stage even on an x86-64 CPU with AVX2 (whose "
+                             "AVX2 build runs by default): the same pixels, slower; for checking that");
     p.option("--subpixel-bits", "N", "sub-pixel precision of vertex snapping, 1..12 (match your GPU's GL_SUBPIXEL_BITS)", "8");
     p.option("--samples", "N",
              "samples per pixel: 1 (single-sample, as the reference images), or 2, 4, 8, 16 at the standard sample "
@@ -258,6 +260,7 @@ vis::Scene render_scene(const ArgParser& p, const vis::RenderMode& mode, const M
     scene.state.tile_size = static_cast<int>(p.get_int("--tile-size", kMinTileSize, kMaxTileSize));
     scene.state.subpixel_bits = static_cast<int>(p.get_int("--subpixel-bits", kMinSubpixelBits, kMaxSubpixelBits));
     scene.state.lane_shading = !p.has("--scalar-shading");
+    scene.state.instruction_set_dispatch = !p.has("--baseline-isa");
     scene.samples = static_cast<int>(p.get_int("--samples", 1, kMaxSamples));
     const std::string depth = p.get("--depth-test");
     if (depth != "on" && depth != "off") throw InputError("--depth-test: expected on or off, got '" + depth + "'");

@@ -1,5 +1,8 @@
-// Bit-reproducibility: the same bytes for 1, 2 and 7 threads and tile sizes 8, 64 and 128.
+// Bit-reproducibility: the same bytes for 1, 2 and 7 threads and tile sizes 8, 64 and 128, and
+// for the raster stage's baseline and AVX2 builds (instruction_set.hpp).
 #include "window_triangles.hpp"
+
+#include "baryviz/pipeline/instruction_set.hpp"
 
 #include <doctest/doctest.h>
 
@@ -70,10 +73,10 @@ RandomScene make_scene() {
     return s;
 }
 
-ImageRGBA8 render_scene(const RandomScene& s, int threads, int tile) {
+ImageRGBA8 render_scene(const RandomScene& s, int threads, int tile, const RenderState& base = RenderState{}) {
     Framebuffer fb(203, 157);  // odd sizes: partial tiles and quads at the border
     fb.clear(glm::vec4(0.1f, 0.2f, 0.3f, 1.0f), 1.0f);
-    RenderState state;
+    RenderState state = base;
     state.viewport = {0, 0, 203, 157};
     state.threads = threads;
     state.tile_size = tile;
@@ -103,4 +106,39 @@ TEST_CASE("images are byte-identical for 1, 2 and 7 threads and tile sizes 8, 64
 TEST_CASE("rendering the same scene twice gives the same bytes") {
     const RandomScene s = make_scene();
     CHECK(render_scene(s, 2, 32).pixels == render_scene(s, 2, 32).pixels);
+}
+
+// The AVX2 build of the raster stage against the baseline build, on the paths a user's scalar
+// shader takes: the default fragment operations, blending with the depth test off (every
+// fragment reaches the blend), and the stencil test (the general path). The reference images'
+// lane-parallel shaders are compared in tests/vis/test_reference_images.cpp.
+TEST_CASE("the raster stage's AVX2 build gives the baseline build's bytes") {
+    if (!raster_uses_avx2(RenderState{})) {
+        MESSAGE("this CPU (or build) has no AVX2 raster build: both renders below take the baseline build");
+    }
+    const RandomScene s = make_scene();
+    RenderState blending;
+    blending.depth_test = DepthTest::off;
+    blending.blend.enabled = true;
+    // dst · (1 − src) + src: the destination counts wherever triangles overlap (the shader's alpha is 1).
+    blending.blend.src_rgb = BlendFactor::one;
+    blending.blend.dst_rgb = BlendFactor::one_minus_src_color;
+    RenderState stencil;
+    stencil.stencil.enabled = true;
+    // ref > stencil, incremented on a pass: at most the first two fragments of each pixel pass.
+    stencil.stencil.front.function = stencil.stencil.back.function = StencilFunction::greater;
+    stencil.stencil.front.ref = stencil.stencil.back.ref = 2;
+    stencil.stencil.front.dppass = stencil.stencil.back.dppass = StencilOp::incr;
+    int path = 0;
+    for (RenderState state : {RenderState{}, blending, stencil}) {
+        CAPTURE(path);
+        state.instruction_set_dispatch = false;
+        const ImageRGBA8 baseline = render_scene(s, 2, 64, state);
+        std::size_t drawn = 0;  // pixels off the background's blue (77)
+        for (std::size_t i = 0; i < baseline.pixels.size(); i += 4) drawn += baseline.pixels[i + 2] != 77;
+        CHECK(drawn > baseline.pixels.size() / 8);
+        state.instruction_set_dispatch = true;
+        CHECK(render_scene(s, 2, 64, state).pixels == baseline.pixels);
+        ++path;
+    }
 }

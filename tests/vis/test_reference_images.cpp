@@ -6,6 +6,7 @@
 // images is intended, and say in the commit which images changed and why.
 #include "baryviz/image/hash.hpp"
 #include "baryviz/image/png.hpp"
+#include "baryviz/pipeline/instruction_set.hpp"
 
 #include <doctest/doctest.h>
 
@@ -116,6 +117,26 @@ TEST_CASE("reference images: every command re-renders identical pixels") {
         CAPTURE(mode);
         CHECK(modes.count(mode) == 1);
     }
+}
+
+// The raster stage's AVX2 build (pipeline/instruction_set.hpp) must not change a pixel: every
+// golden image again with the baseline build. Where this CPU has no AVX2 both renders take the
+// baseline build, and the case says so.
+TEST_CASE("reference images: the baseline instruction set gives the same pixels (--baseline-isa)") {
+    if (!baryviz::raster_uses_avx2(baryviz::RenderState{})) {
+        MESSAGE("this CPU (or build) has no AVX2 raster build: the default renders already ran the baseline build");
+    }
+    const std::vector<Line> lines = manifest();
+    const fs::path scratch = fs::temp_directory_path() / ("baryviz-vis-baseline-" + std::to_string(::getpid()));
+    fs::create_directories(scratch);
+    for (const Line& l : lines) {
+        CAPTURE(l.command);
+        const baryviz::ImageRGBA8 golden = baryviz::read_png((kDir / l.file).string());
+        const std::string output = (scratch / l.file).string();
+        REQUIRE(std::system(shell_command(l.command, output, " --baseline-isa").c_str()) == 0);
+        CHECK(baryviz::read_png(output).pixels == golden.pixels);
+    }
+    fs::remove_all(scratch);
 }
 
 // Lane-parallel shading (pipeline/fragment_lanes.hpp) must not change a pixel: every golden image

@@ -17,7 +17,9 @@
 //                          submission order. Rows are walked bottom to top, each row's span
 //                          solved exactly from the edge functions (raster.hpp), and fragments
 //                          are shaded in 2×2 quads with helper lanes (shader.hpp), between the
-//                          early tests and the writes of fragment_ops.hpp.
+//                          early tests and the writes of fragment_ops.hpp. On an x86-64
+//                          CPU with AVX2 each tile runs the stage's AVX2 build, the same
+//                          pixels (instruction_set.hpp).
 //
 // Stages 2 and 3 run once per batch of consecutive triangles (kBatchChunks chunks), batch after
 // batch, so their memory is bounded by one batch whatever the mesh size (as llvmpipe flushes its
@@ -39,6 +41,7 @@
 #include "baryviz/pipeline/draw_scratch.hpp"
 #include "baryviz/pipeline/fixed_point.hpp"
 #include "baryviz/pipeline/fragment_ops.hpp"
+#include "baryviz/pipeline/instruction_set.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/pipeline/geometry_output.hpp"
 #include "baryviz/pipeline/interpolation.hpp"
@@ -156,8 +159,15 @@ template <class V, class FS>
 void run_raster_stage(const TileGrid& grid, std::span<const ChunkScratch> batch, Framebuffer& fb,
                       const RenderState& state, const FS& fragment_shader, int threads) {
     const int tile_count = grid.count();
+    [[maybe_unused]] const bool avx2 = raster_uses_avx2(state);  // the same pixels either way
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int tile_index = 0; tile_index < tile_count; ++tile_index) {
+#if defined(BARYVIZ_AVX2_RASTER_BUILD)
+        if (avx2) {
+            rasterize_tile_avx2<V>(grid, tile_index, batch, fb, state, fragment_shader);
+            continue;
+        }
+#endif
         rasterize_tile<V>(grid, tile_index, batch, fb, state, fragment_shader);
     }
 }

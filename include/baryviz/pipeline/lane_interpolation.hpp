@@ -68,8 +68,11 @@ struct QuadScreen {
     FloatLanes z;
 };
 
+// (Both functions are always inlined: shade_quad_lanes is their one caller, and GCC's flatten
+// left them out of line in shade_quad_avx2, instruction_set.hpp: S2 1,453.9M instructions
+// against 1,164.3M inlined, callgrind, one thread.)
 template <class V>
-QuadScreen quad_screen(const SetupTriangle<V>& t, int x, int y) {
+[[gnu::always_inline]] inline QuadScreen quad_screen(const SetupTriangle<V>& t, int x, int y) {
     QuadScreen s;
     for (int i = 0; i < 3; ++i) {
         quad_edge_values(t.edges.edge[i], x, y, t.edges.subpixel_bits, s.lambda[i]);
@@ -84,7 +87,7 @@ QuadScreen quad_screen(const SetupTriangle<V>& t, int x, int y) {
 // Fills f with the quad's varyings, barycentrics and built-ins; `written` holds the lanes whose
 // output is written (covered and passed the early tests), the others are helpers.
 template <class V>
-void interpolate_quad(const SetupTriangle<V>& t, int x, int y, unsigned written, const QuadScreen& s, FragmentLanes<V>& f) {
+[[gnu::always_inline]] inline void interpolate_quad(const SetupTriangle<V>& t, int x, int y, unsigned written, const QuadScreen& s, FragmentLanes<V>& f) {
     constexpr std::size_t ns = smooth_count_v<V>;
     constexpr std::size_t nn = float_count_v<typename V::NoPerspective>;
     const std::array<DoubleLanes, 3>& l = s.lambda;

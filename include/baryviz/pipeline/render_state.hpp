@@ -199,6 +199,11 @@ struct RenderState {
     // the lane path applies; false runs its scalar operator() everywhere. The image does not
     // depend on it (tests/vis/test_reference_images.cpp renders every golden image both ways).
     bool lane_shading = true;
+
+    // Rasterize with the raster stage's AVX2 build on an x86-64 CPU that has AVX2
+    // (instruction_set.hpp); false runs the baseline build everywhere. The image does not depend
+    // on it (tests/vis/test_reference_images.cpp renders every golden image both ways).
+    bool instruction_set_dispatch = true;
 };
 
 // The blending and write mask colour target `target` (0 <= target < kMaxColorTargets) is drawn with.

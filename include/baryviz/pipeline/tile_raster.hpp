@@ -46,6 +46,7 @@
 #include "baryviz/pipeline/fragment_ops.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
 #include "baryviz/pipeline/interpolation.hpp"
+#include "baryviz/pipeline/instruction_set.hpp"
 #include "baryviz/pipeline/lane_interpolation.hpp"
 #include "baryviz/pipeline/multisample.hpp"
 #include "baryviz/pipeline/raster.hpp"
@@ -272,6 +273,29 @@ template <bool General, class V, class FS>
     shade_quad_as<General>(t, x, y, mask, ops, fs, quad);
 }
 
+#if defined(BARYVIZ_AVX2_RASTER_BUILD)
+// shade_quad built for AVX2 (instruction_set.hpp): the same function, compiled for that target.
+template <bool General, class V, class FS>
+[[gnu::noinline, gnu::flatten, gnu::target("avx2")]] void shade_quad_avx2(const SetupTriangle<V>& t, int x, int y, unsigned mask,
+                                                                      FragmentOps& ops, const FS& fs,
+                                                                      std::array<Fragment<V>, kQuadLanes>& quad) {
+    shade_quad_as<General>(t, x, y, mask, ops, fs, quad);
+}
+#endif
+
+// shade_quad of the raster stage's build: `Avx2` for the AVX2 build, else the baseline one.
+template <bool General, bool Avx2, class V, class FS>
+[[gnu::always_inline]] inline void shade_quad_of_build(const SetupTriangle<V>& t, int x, int y, unsigned mask, FragmentOps& ops,
+                                                       const FS& fs, std::array<Fragment<V>, kQuadLanes>& quad) {
+#if defined(BARYVIZ_AVX2_RASTER_BUILD)
+    if constexpr (Avx2) {
+        shade_quad_avx2<General>(t, x, y, mask, ops, fs, quad);
+        return;
+    }
+#endif
+    shade_quad<General>(t, x, y, mask, ops, fs, quad);
+}
+
 // Coverage of the quad whose lane 0 is pixel (x, y), restricted to `r`: a lane mask.
 inline unsigned quad_coverage(const TriangleEdges& t, int x, int y, const PixelRect& r) {
     const std::int64_t px = std::int64_t{x} << t.subpixel_bits, py = std::int64_t{y} << t.subpixel_bits;
@@ -305,8 +329,8 @@ inline unsigned quad_coverage_from_spans(const Span& lower, const Span& upper, i
 // triangle's quads come from setup (bin.hpp, tiny_quad_masks); in a full tile (`bin_entry` has
 // bin.hpp's kBinFullTile: every centre of r covered) each quad's lanes are those in r, which is
 // what either test gives there, in the same order. `General`: as for shade_quad_as,
-// FragmentOps::general() of `ops`.
-template <bool General, class V, class FS>
+// FragmentOps::general() of `ops`; `Avx2`: in the raster stage's AVX2 build.
+template <bool General, bool Avx2, class V, class FS>
 void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, std::uint32_t bin_entry, FragmentOps& ops,
                        const FS& fs, std::array<Fragment<V>, kQuadLanes>& quad) {
     if (t.quad_masks != 0) {
@@ -316,7 +340,7 @@ void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, std::ui
         for (int k = 0; k < 4; ++k) {
             const unsigned mask = (t.quad_masks >> (4 * k)) & kAllLanes;
             const int x = x0 + 2 * (k & 1), y = y0 + 2 * (k >> 1);
-            if (mask != 0) shade_quad<General>(t, x, y, mask, ops, fs, quad);
+            if (mask != 0) shade_quad_of_build<General, Avx2>(t, x, y, mask, ops, fs, quad);
         }
         return;
     }
@@ -327,7 +351,7 @@ void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, std::ui
             const unsigned rows = (y >= r.y0 ? kBottomRowLanes : 0u) | (y + 1 < r.y1 ? kTopRowLanes : 0u);
             for (int x = quad_origin(r.x0); x < r.x1; x += 2) {
                 const unsigned mask = rows & ((x >= r.x0 ? kLeftColumnLanes : 0u) | (x + 1 < r.x1 ? kRightColumnLanes : 0u));
-                shade_quad<General>(t, x, y, mask, ops, fs, quad);
+                shade_quad_of_build<General, Avx2>(t, x, y, mask, ops, fs, quad);
             }
         }
         return;
@@ -336,7 +360,7 @@ void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, std::ui
         for (int y = quad_origin(r.y0); y < r.y1; y += 2) {
             for (int x = quad_origin(r.x0); x < r.x1; x += 2) {
                 const unsigned mask = quad_coverage(t.edges, x, y, r);
-                if (mask != 0) shade_quad<General>(t, x, y, mask, ops, fs, quad);
+                if (mask != 0) shade_quad_of_build<General, Avx2>(t, x, y, mask, ops, fs, quad);
             }
         }
         return;
@@ -352,7 +376,7 @@ void rasterize_in_tile(const SetupTriangle<V>& t, const PixelRect& tile, std::ui
         const int end = std::max(lower_empty ? INT_MIN : lower.x1, upper_empty ? INT_MIN : upper.x1);
         for (int x = start; x < end; x += 2) {
             const unsigned mask = quad_coverage_from_spans(lower, upper, x);
-            if (mask != 0) shade_quad<General>(t, x, y, mask, ops, fs, quad);
+            if (mask != 0) shade_quad_of_build<General, Avx2>(t, x, y, mask, ops, fs, quad);
         }
     }
 }
@@ -597,7 +621,8 @@ struct ScalarShading {
 };
 
 // The raster stage of one tile for one batch: its binned triangles in submission order.
-template <class V, class FS>
+// `Avx2`: the AVX2 build's (rasterize_tile_avx2).
+template <class V, bool Avx2 = false, class FS>
 void rasterize_tile(const TileGrid& grid, int tile_index, std::span<const ChunkScratch> batch, Framebuffer& fb,
                     const RenderState& state, const FS& fragment_shader) {
     const PixelRect tile = intersect(grid.tile(tile_index), grid.scissor);
@@ -608,7 +633,7 @@ void rasterize_tile(const TileGrid& grid, int tile_index, std::span<const ChunkS
     }
     if constexpr (lane_path_applies<FS>()) {
         if (!state.lane_shading) {
-            rasterize_tile<V>(grid, tile_index, batch, fb, state, ScalarShading<FS>{fragment_shader});
+            rasterize_tile<V, Avx2>(grid, tile_index, batch, fb, state, ScalarShading<FS>{fragment_shader});
             return;
         }
     }
@@ -617,11 +642,27 @@ void rasterize_tile(const TileGrid& grid, int tile_index, std::span<const ChunkS
     // The raster path is chosen per triangle, so no quad of the default path tests it.
     for_each_binned_triangle<V>(batch, tile_index, [&](const SetupTriangle<V>& t, std::uint32_t bin_entry) {
         if (ops.general()) [[unlikely]] {
-            rasterize_in_tile<true>(t, tile, bin_entry, ops, fragment_shader, quad);
+            rasterize_in_tile<true, Avx2>(t, tile, bin_entry, ops, fragment_shader, quad);
         } else {
-            rasterize_in_tile<false>(t, tile, bin_entry, ops, fragment_shader, quad);
+            rasterize_in_tile<false, Avx2>(t, tile, bin_entry, ops, fragment_shader, quad);
         }
     });
 }
+
+#if defined(BARYVIZ_AVX2_RASTER_BUILD)
+// rasterize_tile built for AVX2 (instruction_set.hpp): `flatten` inlines what it calls into this
+// one function -- the walk of the bins and the coverage loops -- and the quads go to
+// shade_quad_avx2, itself flattened: the tile's work is compiled for the target, and no inline
+// function or template instance is shared with the baseline build (a shared one, compiled for
+// AVX2, could be what the linker keeps for a CPU without it). What is out of line on purpose
+// (raster.cpp's row_span, color_target.cpp's conversions, the cold multisample path) runs its
+// baseline code.
+template <class V, class FS>
+[[gnu::target("avx2"), gnu::flatten]] void rasterize_tile_avx2(const TileGrid& grid, int tile_index,
+                                                               std::span<const ChunkScratch> batch, Framebuffer& fb,
+                                                               const RenderState& state, const FS& fragment_shader) {
+    rasterize_tile<V, true>(grid, tile_index, batch, fb, state, fragment_shader);
+}
+#endif
 
 }  // namespace baryviz::detail

@@ -1,0 +1,58 @@
+#pragma once
+// Which instructions the raster stage runs on: its baseline build, or, on an x86-64 CPU that has
+// AVX2, a second build of the same source for AVX2 (the way llvmpipe compiles its shaders for
+// the CPU it runs on, here chosen among two builds made ahead of time).
+//
+// Does:
+//   * cpu_has_avx2(): whether this CPU (and the operating system, which must save the 256-bit
+//     registers) runs AVX2 code; asked once per process;
+//   * raster_uses_avx2(state): whether a draw's raster stage takes the AVX2 build --
+//     RenderState::instruction_set_dispatch on, the build has it, and the CPU runs it.
+//   * kHaveAvx2RasterBuild: whether this compilation made the AVX2 build at all (GCC or Clang
+//     on x86-64, unless BARYVIZ_NO_AVX2_RASTER is defined).
+// Does NOT:
+//   * change a pixel. The AVX2 build is the same C++ with the same operations in the same order;
+//     only the instructions carrying them differ (one blendvps for a lane select instead of
+//     and / andnot / or, one 256-bit instruction for four doubles instead of two 128-bit ones,
+//     three-operand forms). It enables no FMA (target "avx2" does not include it, and
+//     -ffp-contract=off forbids contraction anyway: determinism.hpp), no approximate reciprocal
+//     or square root, no reassociation, so every IEEE-754 operation rounds as in the baseline
+//     build. tests/vis/test_reference_images.cpp renders every golden image with the dispatch
+//     off (`baryviz render --baseline-isa`) and compares the bytes.
+//   * build the vertex or primitive stage twice: measured with the whole program built for
+//     AVX2 (callgrind, S4, one thread), the raster stage went from 956M to 626M instructions,
+//     the vertex stage from 369M to 318M, and the primitive stage grew (1,502M to 1,528M).
+//
+// Limits: aarch64 has one build (NEON is its baseline). On x86-64 the baseline is whatever the
+// compiler targets by default (SSE2 for Debian's GCC and Clang).
+#include "baryviz/pipeline/render_state.hpp"
+
+namespace baryviz {
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(BARYVIZ_NO_AVX2_RASTER)
+inline constexpr bool kHaveAvx2RasterBuild = true;
+#define BARYVIZ_AVX2_RASTER_BUILD 1
+#else
+inline constexpr bool kHaveAvx2RasterBuild = false;
+#endif
+
+// Whether this CPU and operating system run AVX2 instructions (GCC / Clang's CPUID and XGETBV
+// check, __builtin_cpu_supports); false off x86-64.
+inline bool cpu_has_avx2() {
+#if defined(BARYVIZ_AVX2_RASTER_BUILD)
+    static const bool has = [] {
+        __builtin_cpu_init();
+        return __builtin_cpu_supports("avx2") != 0;
+    }();
+    return has;
+#else
+    return false;
+#endif
+}
+
+// Whether a draw with `state` rasterizes with the AVX2 build.
+inline bool raster_uses_avx2(const RenderState& state) {
+    return kHaveAvx2RasterBuild && state.instruction_set_dispatch && cpu_has_avx2();
+}
+
+}  // namespace baryviz
