@@ -1,6 +1,7 @@
 // The benchmark's renderers (backends.hpp).
 #include "backends.hpp"
 
+#include "baryviz/pipeline/instruction_set.hpp"
 #include "baryviz/util/error.hpp"
 
 #ifdef BARYVIZ_HAVE_OPENGL
@@ -15,7 +16,12 @@ class CpuSource final : public FrameSource {
 public:
     explicit CpuSource(const PreparedScene& p) : p_(p) {}
     ImageRGBA8 frame() override { return vis::render_image(p_.scene, *p_.mode); }
-    std::string renderer() const override { return "baryviz reference (CPU)"; }
+    // Which build of the raster stage ran (pipeline/instruction_set.hpp): the same pixels, not the
+    // same speed.
+    std::string renderer() const override {
+        return raster_uses_avx2(p_.scene.state) ? "baryviz reference (CPU, AVX2 raster build)"
+                                                : "baryviz reference (CPU, baseline raster build)";
+    }
 
 private:
     const PreparedScene& p_;

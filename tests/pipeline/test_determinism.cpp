@@ -110,7 +110,8 @@ TEST_CASE("rendering the same scene twice gives the same bytes") {
 
 // The AVX2 build of the raster stage against the baseline build, on the paths a user's scalar
 // shader takes: the default fragment operations, blending with the depth test off (every
-// fragment reaches the blend), and the stencil test (the general path). The reference images'
+// fragment reaches the blend), and the stencil test (the general path: the AVX2 build walks its
+// tiles, the baseline shade_quad shades its quads). The reference images'
 // lane-parallel shaders are compared in tests/vis/test_reference_images.cpp.
 TEST_CASE("the raster stage's AVX2 build gives the baseline build's bytes") {
     if (!raster_uses_avx2(RenderState{})) {

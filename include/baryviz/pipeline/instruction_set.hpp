@@ -8,8 +8,12 @@
 //     registers) runs AVX2 code; asked once per process;
 //   * raster_uses_avx2(state): whether a draw's raster stage takes the AVX2 build --
 //     RenderState::instruction_set_dispatch on, the build has it, and the CPU runs it.
-//   * kHaveAvx2RasterBuild: whether this compilation made the AVX2 build at all (GCC or Clang
-//     on x86-64, unless BARYVIZ_NO_AVX2_RASTER is defined).
+//   * kHaveAvx2RasterBuild: whether this compilation made the AVX2 build at all: GCC or Clang
+//     on x86-64, optimizing (not -O0: a debug build is not for speed, and the second build
+//     costs compile time: src/vis/mode_vertex_flat.cpp at -O3 took 21.1 s instead of 17.0 s,
+//     measured on an idle 2-core machine), unless BARYVIZ_NO_AVX2_RASTER
+//     is defined. The AVX2 build covers the default path (single-sample, no stencil, early or no
+//     depth test); the general path and multisampling run their baseline code in it.
 // Does NOT:
 //   * change a pixel. The AVX2 build is the same C++ with the same operations in the same order;
 //     only the instructions carrying them differ (one blendvps for a lane select instead of
@@ -29,7 +33,8 @@
 
 namespace baryviz {
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(BARYVIZ_NO_AVX2_RASTER)
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && defined(__OPTIMIZE__) && \
+    !defined(BARYVIZ_NO_AVX2_RASTER)
 inline constexpr bool kHaveAvx2RasterBuild = true;
 #define BARYVIZ_AVX2_RASTER_BUILD 1
 #else

@@ -274,22 +274,26 @@ template <bool General, class V, class FS>
 }
 
 #if defined(BARYVIZ_AVX2_RASTER_BUILD)
-// shade_quad built for AVX2 (instruction_set.hpp): the same function, compiled for that target.
-template <bool General, class V, class FS>
+// shade_quad<false> built for AVX2 (instruction_set.hpp): the same function, compiled for that
+// target. The default path only: the general one (stencil, late tests) keeps its baseline
+// shade_quad in the AVX2 build too, since a second build of it would add compile time to every
+// draw() instance for a path no measured scene takes.
+template <class V, class FS>
 [[gnu::noinline, gnu::flatten, gnu::target("avx2")]] void shade_quad_avx2(const SetupTriangle<V>& t, int x, int y, unsigned mask,
                                                                       FragmentOps& ops, const FS& fs,
                                                                       std::array<Fragment<V>, kQuadLanes>& quad) {
-    shade_quad_as<General>(t, x, y, mask, ops, fs, quad);
+    shade_quad_as<false>(t, x, y, mask, ops, fs, quad);
 }
 #endif
 
-// shade_quad of the raster stage's build: `Avx2` for the AVX2 build, else the baseline one.
+// shade_quad of the raster stage's build: `Avx2` for the AVX2 build (its default path), else the
+// baseline one.
 template <bool General, bool Avx2, class V, class FS>
 [[gnu::always_inline]] inline void shade_quad_of_build(const SetupTriangle<V>& t, int x, int y, unsigned mask, FragmentOps& ops,
                                                        const FS& fs, std::array<Fragment<V>, kQuadLanes>& quad) {
 #if defined(BARYVIZ_AVX2_RASTER_BUILD)
-    if constexpr (Avx2) {
-        shade_quad_avx2<General>(t, x, y, mask, ops, fs, quad);
+    if constexpr (Avx2 && !General) {
+        shade_quad_avx2(t, x, y, mask, ops, fs, quad);
         return;
     }
 #endif
@@ -633,7 +637,8 @@ void rasterize_tile(const TileGrid& grid, int tile_index, std::span<const ChunkS
     }
     if constexpr (lane_path_applies<FS>()) {
         if (!state.lane_shading) {
-            rasterize_tile<V, Avx2>(grid, tile_index, batch, fb, state, ScalarShading<FS>{fragment_shader});
+            // (In the baseline build: a testing path, not worth a second build of the shader.)
+            rasterize_tile<V, false>(grid, tile_index, batch, fb, state, ScalarShading<FS>{fragment_shader});
             return;
         }
     }
@@ -651,12 +656,12 @@ void rasterize_tile(const TileGrid& grid, int tile_index, std::span<const ChunkS
 
 #if defined(BARYVIZ_AVX2_RASTER_BUILD)
 // rasterize_tile built for AVX2 (instruction_set.hpp): `flatten` inlines what it calls into this
-// one function -- the walk of the bins and the coverage loops -- and the quads go to
-// shade_quad_avx2, itself flattened: the tile's work is compiled for the target, and no inline
+// one function -- the walk of the bins and the coverage loops -- and the default path's quads go
+// to shade_quad_avx2, itself flattened: the tile's work is compiled for the target, and no inline
 // function or template instance is shared with the baseline build (a shared one, compiled for
 // AVX2, could be what the linker keeps for a CPU without it). What is out of line on purpose
-// (raster.cpp's row_span, color_target.cpp's conversions, the cold multisample path) runs its
-// baseline code.
+// (raster.cpp's row_span, color_target.cpp's conversions, the general path's shade_quad, the
+// cold multisample path, RenderState::lane_shading = false) runs its baseline code.
 template <class V, class FS>
 [[gnu::target("avx2"), gnu::flatten]] void rasterize_tile_avx2(const TileGrid& grid, int tile_index,
                                                                std::span<const ChunkScratch> batch, Framebuffer& fb,
