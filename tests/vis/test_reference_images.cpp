@@ -119,6 +119,24 @@ TEST_CASE("reference images: every command re-renders identical pixels") {
     }
 }
 
+namespace {
+// Every golden image rendered again with the CLI option `option` (a path that must not change a
+// pixel), compared byte for byte with the golden file.
+void check_golden_pixels_with(const std::string& option, const std::string& scratch_name) {
+    const std::vector<Line> lines = manifest();
+    const fs::path scratch = fs::temp_directory_path() / (scratch_name + "-" + std::to_string(::getpid()));
+    fs::create_directories(scratch);
+    for (const Line& l : lines) {
+        CAPTURE(l.command);
+        const baryviz::ImageRGBA8 golden = baryviz::read_png((kDir / l.file).string());
+        const std::string output = (scratch / l.file).string();
+        REQUIRE(std::system(shell_command(l.command, output, " " + option).c_str()) == 0);
+        CHECK(baryviz::read_png(output).pixels == golden.pixels);
+    }
+    fs::remove_all(scratch);
+}
+}  // namespace
+
 // The raster stage's AVX2 build (pipeline/instruction_set.hpp) must not change a pixel: every
 // golden image again with the baseline build. Where this CPU has no AVX2 both renders take the
 // baseline build, and the case says so.
@@ -126,32 +144,12 @@ TEST_CASE("reference images: the baseline instruction set gives the same pixels 
     if (!baryviz::raster_uses_avx2(baryviz::RenderState{})) {
         MESSAGE("this CPU (or build) has no AVX2 raster build: the default renders already ran the baseline build");
     }
-    const std::vector<Line> lines = manifest();
-    const fs::path scratch = fs::temp_directory_path() / ("baryviz-vis-baseline-" + std::to_string(::getpid()));
-    fs::create_directories(scratch);
-    for (const Line& l : lines) {
-        CAPTURE(l.command);
-        const baryviz::ImageRGBA8 golden = baryviz::read_png((kDir / l.file).string());
-        const std::string output = (scratch / l.file).string();
-        REQUIRE(std::system(shell_command(l.command, output, " --baseline-isa").c_str()) == 0);
-        CHECK(baryviz::read_png(output).pixels == golden.pixels);
-    }
-    fs::remove_all(scratch);
+    check_golden_pixels_with("--baseline-isa", "baryviz-vis-baseline");
 }
 
 // Lane-parallel shading (pipeline/fragment_lanes.hpp) must not change a pixel: every golden image
 // again with each fragment shaded on its own (the scalar instantiation of the same shaders). The
 // first case shows the default, lane-parallel, path gives the golden pixels.
 TEST_CASE("reference images: the scalar shading path gives the same pixels (--scalar-shading)") {
-    const std::vector<Line> lines = manifest();
-    const fs::path scratch = fs::temp_directory_path() / ("baryviz-vis-scalar-" + std::to_string(::getpid()));
-    fs::create_directories(scratch);
-    for (const Line& l : lines) {
-        CAPTURE(l.command);
-        const baryviz::ImageRGBA8 golden = baryviz::read_png((kDir / l.file).string());
-        const std::string output = (scratch / l.file).string();
-        REQUIRE(std::system(shell_command(l.command, output, " --scalar-shading").c_str()) == 0);
-        CHECK(baryviz::read_png(output).pixels == golden.pixels);
-    }
-    fs::remove_all(scratch);
+    check_golden_pixels_with("--scalar-shading", "baryviz-vis-scalar");
 }

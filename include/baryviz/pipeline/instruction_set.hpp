@@ -33,8 +33,10 @@
 
 namespace baryviz {
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && defined(__OPTIMIZE__) && \
-    !defined(BARYVIZ_NO_AVX2_RASTER)
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define BARYVIZ_X86_CPU_FEATURES 1
+#endif
+#if defined(BARYVIZ_X86_CPU_FEATURES) && defined(__OPTIMIZE__) && !defined(BARYVIZ_NO_AVX2_RASTER)
 inline constexpr bool kHaveAvx2RasterBuild = true;
 #define BARYVIZ_AVX2_RASTER_BUILD 1
 #else
@@ -42,9 +44,10 @@ inline constexpr bool kHaveAvx2RasterBuild = false;
 #endif
 
 // Whether this CPU and operating system run AVX2 instructions (GCC / Clang's CPUID and XGETBV
-// check, __builtin_cpu_supports); false off x86-64.
+// check, __builtin_cpu_supports); false off x86-64. The same answer in every translation unit,
+// whatever its optimization level (an inline function must have one definition).
 inline bool cpu_has_avx2() {
-#if defined(BARYVIZ_AVX2_RASTER_BUILD)
+#if defined(BARYVIZ_X86_CPU_FEATURES)
     static const bool has = [] {
         __builtin_cpu_init();
         return __builtin_cpu_supports("avx2") != 0;

@@ -87,7 +87,8 @@ template <class V>
 // Fills f with the quad's varyings, barycentrics and built-ins; `written` holds the lanes whose
 // output is written (covered and passed the early tests), the others are helpers.
 template <class V>
-[[gnu::always_inline]] inline void interpolate_quad(const SetupTriangle<V>& t, int x, int y, unsigned written, const QuadScreen& s, FragmentLanes<V>& f) {
+[[gnu::always_inline]] inline void interpolate_quad(const SetupTriangle<V>& t, int x, int y, unsigned written, const QuadScreen& s,
+                                                    FragmentLanes<V>& f) {
     constexpr std::size_t ns = smooth_count_v<V>;
     constexpr std::size_t nn = float_count_v<typename V::NoPerspective>;
     const std::array<DoubleLanes, 3>& l = s.lambda;

@@ -657,9 +657,9 @@ void rasterize_tile(const TileGrid& grid, int tile_index, std::span<const ChunkS
 #if defined(BARYVIZ_AVX2_RASTER_BUILD)
 // rasterize_tile built for AVX2 (instruction_set.hpp): `flatten` inlines what it calls into this
 // one function -- the walk of the bins and the coverage loops -- and the default path's quads go
-// to shade_quad_avx2, itself flattened: the tile's work is compiled for the target, and no inline
-// function or template instance is shared with the baseline build (a shared one, compiled for
-// AVX2, could be what the linker keeps for a CPU without it). What is out of line on purpose
+// to shade_quad_avx2, itself flattened: the tile's work is compiled for the target. (Flattening
+// is for speed, not safety: a callee left out of line keeps its own, baseline, target, so no
+// AVX2 code is reached on a CPU without it.) What is out of line on purpose
 // (raster.cpp's row_span, color_target.cpp's conversions, the general path's shade_quad, the
 // cold multisample path, RenderState::lane_shading = false) runs its baseline code.
 template <class V, class FS>
