@@ -265,6 +265,34 @@ void check_palette_indices(const std::vector<std::uint8_t>& bytes, const std::st
     }
 }
 
+// stb_image 2.27 copies a zero-length IDAT chunk met before any image data into its image-data
+// buffer before it has allocated one: memcpy(NULL, p, 0), undefined behaviour that UBSan reports
+// (found by tests/fuzz/fuzz_png.cpp in CI). An empty IDAT adds nothing to the zlib stream, which
+// PNG splits across IDAT chunks at arbitrary boundaries (PNG §10.1), so stb_image is handed the
+// file without its empty IDAT chunks: the same image. `storage` holds that copy when one is
+// needed; the chunk list is checked already (check_chunks).
+const std::vector<std::uint8_t>& without_empty_idat(const std::vector<std::uint8_t>& bytes,
+                                                    std::vector<std::uint8_t>& storage) {
+    const auto is_empty_idat = [&](std::size_t pos) {
+        return be32(bytes.data() + pos) == 0 && std::memcmp(bytes.data() + pos + 4, "IDAT", 4) == 0;
+    };
+    bool any = false;
+    std::size_t end = sizeof kPngSignature;
+    for (; bytes.size() - end >= 12; end += 12 + std::size_t{be32(bytes.data() + end)}) {
+        any = any || is_empty_idat(end);
+        if (std::memcmp(bytes.data() + end + 4, "IEND", 4) == 0) break;
+    }
+    if (!any) return bytes;
+    storage.assign(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(sizeof kPngSignature));
+    for (std::size_t pos = sizeof kPngSignature; pos <= end; pos += 12 + std::size_t{be32(bytes.data() + pos)}) {
+        if (is_empty_idat(pos)) continue;
+        storage.insert(storage.end(), bytes.begin() + static_cast<std::ptrdiff_t>(pos),
+                       bytes.begin() + static_cast<std::ptrdiff_t>(pos + 12 + be32(bytes.data() + pos)));
+    }
+    storage.insert(storage.end(), bytes.begin() + static_cast<std::ptrdiff_t>(end + 12), bytes.end());
+    return storage;
+}
+
 // The checks both decoders make before stb_image sees the bytes: signature, chunks, size, the
 // budget, the image data's size, the palette indices.
 void check_png(const std::vector<std::uint8_t>& bytes, const std::string& name, const PngReadLimits& limits) {
@@ -302,9 +330,11 @@ void check_png(const std::vector<std::uint8_t>& bytes, const std::string& name, 
 
 ImageRGBA8 decode_png(const std::vector<std::uint8_t>& bytes, const std::string& name, const PngReadLimits& limits) {
     check_png(bytes, name, limits);
+    std::vector<std::uint8_t> storage;
+    const std::vector<std::uint8_t>& input = without_empty_idat(bytes, storage);
     int width = 0, height = 0, channels = 0;
     std::unique_ptr<unsigned char, StbFree> decoded(
-        stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4));
+        stbi_load_from_memory(input.data(), static_cast<int>(input.size()), &width, &height, &channels, 4));
     if (!decoded) {
         throw InputError(stb_failure_message(name));
     }
@@ -341,11 +371,13 @@ void write_png(const std::string& path, const ImageRGBA8& image) {
 
 ImageRGBA16 decode_png16(const std::vector<std::uint8_t>& bytes, const std::string& name, const PngReadLimits& limits) {
     check_png(bytes, name, limits);
+    std::vector<std::uint8_t> storage;
+    const std::vector<std::uint8_t>& input = without_empty_idat(bytes, storage);
     int width = 0, height = 0, channels = 0;
     // stb_image widens samples of fewer bits exactly: to 8 bits by replication (×255, ×85, ×17
     // for 1, 2, 4 bits), then 8 -> 16 as (v << 8) | v = v × 257.
     std::unique_ptr<stbi_us, StbFree16> decoded(
-        stbi_load_16_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, &channels, 4));
+        stbi_load_16_from_memory(input.data(), static_cast<int>(input.size()), &width, &height, &channels, 4));
     if (!decoded) {
         throw InputError(stb_failure_message(name));
     }

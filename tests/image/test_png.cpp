@@ -176,3 +176,32 @@ TEST_CASE("png: a failed write throws and leaves no file and no temporary file")
     CHECK(baryviz::test::read_bytes(existing) == before);
     CHECK(dir.entries() == std::vector<std::string>{"existing.png", "taken"});
 }
+
+TEST_CASE("png: empty IDAT chunks before, between and after the image data change nothing") {
+    // stb_image copied an empty IDAT met before any image data into a buffer it had not allocated
+    // yet (memcpy to NULL, undefined; found by tests/fuzz/fuzz_png.cpp). Such files are valid PNG.
+    const std::vector<std::uint8_t> scanlines = {0, 10, 20, 30, 40, 0, 50, 60, 70, 80};  // 2x2 grey + alpha, 8 bits
+    const auto plain = baryviz::test::make_png(2, 2, 8, 4, scanlines);
+    const ImageRGBA8 expected = baryviz::decode_png(plain, "plain.png");
+    REQUIRE(std::vector<std::uint8_t>(expected.pixels.begin(), expected.pixels.end()) ==
+            std::vector<std::uint8_t>{10, 10, 10, 20, 30, 30, 30, 40, 50, 50, 50, 60, 70, 70, 70, 80});
+    // `plain` is the signature, IHDR (33 bytes in all), one IDAT, IEND (the last 12 bytes).
+    const std::size_t idat = 33, iend = plain.size() - 12;
+    const std::vector<std::uint8_t> zlib(plain.begin() + idat + 8, plain.begin() + static_cast<std::ptrdiff_t>(iend) - 4);
+    const std::vector<std::uint8_t> head(plain.begin(), plain.begin() + idat);
+    const std::vector<std::uint8_t> first_half(zlib.begin(), zlib.begin() + 7), second_half(zlib.begin() + 7, zlib.end());
+    for (int where = 0; where < 3; ++where) {  // before, between and after the two halves of the data
+        CAPTURE(where);
+        auto padded = head;
+        if (where == 0) baryviz::test::put_chunk(padded, "IDAT", {});
+        baryviz::test::put_chunk(padded, "IDAT", first_half);
+        if (where == 1) baryviz::test::put_chunk(padded, "IDAT", {});
+        baryviz::test::put_chunk(padded, "IDAT", second_half);
+        if (where == 2) baryviz::test::put_chunk(padded, "IDAT", {});
+        baryviz::test::put_chunk(padded, "IEND", {});
+        CHECK(baryviz::decode_png(padded, "padded.png").pixels == expected.pixels);
+        const auto wide = baryviz::decode_png16(padded, "padded.png");
+        REQUIRE(wide.pixels.size() == expected.pixels.size());
+        for (std::size_t i = 0; i < wide.pixels.size(); ++i) CHECK(wide.pixels[i] == expected.pixels[i] * 257);
+    }
+}
