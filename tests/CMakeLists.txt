@@ -8,6 +8,18 @@ add_library(baryviz_test_main OBJECT test_main.cpp)
 target_link_libraries(baryviz_test_main PUBLIC doctest::doctest)
 baryviz_target_settings(baryviz_test_main)
 
+# Test code is compiled at -O1 in optimising builds, and without the raster stage's second, AVX2
+# build (pipeline/instruction_set.hpp: BARYVIZ_NO_AVX2_RASTER). The library and the CLI the tests
+# run keep the build type's -O3 and both raster builds, and the pixels are the same either way
+# (the golden images are re-rendered with --baseline-isa). Measured on pipeline/test_stages.cpp
+# (GCC 12, one idle core): 45.0 s at -O3 with both builds, 34.1 s at -O3 without the AVX2 one,
+# 17.4 s at -O1 without it; tests were two thirds of a Release build's compile time, and CI builds
+# them three times. A file whose subject is the optimised code itself is compiled as a user's
+# build compiles it: listed here.
+set(BARYVIZ_TESTS_AT_BUILD_LEVEL
+  pipeline/test_determinism.cpp   # 1 vs N threads and tile sizes; the AVX2 build against the baseline
+)
+
 function(baryviz_add_test_part part)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp)
   if(NOT sources)
@@ -20,6 +32,14 @@ function(baryviz_add_test_part part)
   target_compile_definitions(baryviz_tests_${part} PRIVATE
     BARYVIZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BARYVIZ_CLI_PATH="$<TARGET_FILE:baryviz>")
+  foreach(source ${sources})
+    file(RELATIVE_PATH name ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+    if(NOT name IN_LIST BARYVIZ_TESTS_AT_BUILD_LEVEL)
+      set_property(SOURCE ${source} APPEND PROPERTY COMPILE_OPTIONS
+        $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+      set_property(SOURCE ${source} APPEND PROPERTY COMPILE_DEFINITIONS BARYVIZ_NO_AVX2_RASTER)
+    endif()
+  endforeach()
   doctest_discover_tests(baryviz_tests_${part}
     TEST_PREFIX "${part}/"
     PROPERTIES LABELS ${part}

@@ -141,9 +141,14 @@ void check_golden_pixels_with(const std::string& option, const std::string& scra
 // golden image again with the baseline build. Where this CPU has no AVX2 both renders take the
 // baseline build, and the case says so.
 TEST_CASE("reference images: the baseline instruction set gives the same pixels (--baseline-isa)") {
-    if (!baryviz::raster_uses_avx2(baryviz::RenderState{})) {
-        MESSAGE("this CPU (or build) has no AVX2 raster build: the default renders already ran the baseline build");
+    // The CLI's build, not this file's (tests are built without the AVX2 build: tests/CMakeLists.txt).
+#if defined(__OPTIMIZE__)
+    if (!baryviz::raster_dispatch_picks_avx2(baryviz::RenderState{})) {
+        MESSAGE("this CPU has no AVX2: the default renders already ran the baseline build");
     }
+#else
+    MESSAGE("an unoptimized build makes no AVX2 raster build: the default renders already ran the baseline build");
+#endif
     check_golden_pixels_with("--baseline-isa", "baryviz-vis-baseline");
 }
 

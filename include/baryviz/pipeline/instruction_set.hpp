@@ -6,8 +6,12 @@
 // Does:
 //   * cpu_has_avx2(): whether this CPU (and the operating system, which must save the 256-bit
 //     registers) runs AVX2 code; asked once per process;
-//   * raster_uses_avx2(state): whether a draw's raster stage takes the AVX2 build --
-//     RenderState::instruction_set_dispatch on, the build has it, and the CPU runs it.
+//   * raster_uses_avx2(state): whether a draw compiled here takes the AVX2 build -- the build
+//     has it (kHaveAvx2RasterBuild), RenderState::instruction_set_dispatch is on, and the CPU
+//     runs it. The run-time half, raster_dispatch_picks_avx2(state), is the same in every
+//     translation unit; only raster_uses_avx2 depends on how its caller was compiled, so it
+//     has internal linkage (two files of one program may be built differently: a user's -O0
+//     file beside the installed -O3 library, or baryviz's tests, built without the AVX2 build).
 //   * kHaveAvx2RasterBuild: whether this compilation made the AVX2 build at all: GCC or Clang
 //     on x86-64, optimizing (not -O0: a debug build is not for speed, and the second build
 //     costs compile time: src/vis/mode_vertex_flat.cpp at -O3 took 21.1 s instead of 17.0 s,
@@ -37,10 +41,10 @@ namespace baryviz {
 #define BARYVIZ_X86_CPU_FEATURES 1
 #endif
 #if defined(BARYVIZ_X86_CPU_FEATURES) && defined(__OPTIMIZE__) && !defined(BARYVIZ_NO_AVX2_RASTER)
-inline constexpr bool kHaveAvx2RasterBuild = true;
+constexpr bool kHaveAvx2RasterBuild = true;  // const: internal linkage, this file's own value
 #define BARYVIZ_AVX2_RASTER_BUILD 1
 #else
-inline constexpr bool kHaveAvx2RasterBuild = false;
+constexpr bool kHaveAvx2RasterBuild = false;
 #endif
 
 // Whether this CPU and operating system run AVX2 instructions (GCC / Clang's CPUID and XGETBV
@@ -58,9 +62,14 @@ inline bool cpu_has_avx2() {
 #endif
 }
 
-// Whether a draw with `state` rasterizes with the AVX2 build.
-inline bool raster_uses_avx2(const RenderState& state) {
-    return kHaveAvx2RasterBuild && state.instruction_set_dispatch && cpu_has_avx2();
+// Whether a draw with `state` rasterizes with the AVX2 build where its caller was compiled with one.
+inline bool raster_dispatch_picks_avx2(const RenderState& state) {
+    return state.instruction_set_dispatch && cpu_has_avx2();
+}
+
+// Static (see the top): its value depends on this translation unit's kHaveAvx2RasterBuild.
+static inline bool raster_uses_avx2(const RenderState& state) {
+    return kHaveAvx2RasterBuild && raster_dispatch_picks_avx2(state);
 }
 
 }  // namespace baryviz
