@@ -179,7 +179,8 @@ TEST_CASE("png: a failed write throws and leaves no file and no temporary file")
 
 TEST_CASE("png: empty IDAT chunks before, between and after the image data change nothing") {
     // stb_image copied an empty IDAT met before any image data into a buffer it had not allocated
-    // yet (memcpy to NULL, undefined; found by tests/fuzz/fuzz_png.cpp). Such files are valid PNG.
+    // yet (memcpy to NULL, undefined; found by tests/fuzz/fuzz_png.cpp): without the fix this case
+    // fails in the ASan+UBSan build, where UBSan halts. Such files are valid PNG.
     const std::vector<std::uint8_t> scanlines = {0, 10, 20, 30, 40, 0, 50, 60, 70, 80};  // 2x2 grey + alpha, 8 bits
     const auto plain = baryviz::test::make_png(2, 2, 8, 4, scanlines);
     const ImageRGBA8 expected = baryviz::decode_png(plain, "plain.png");
