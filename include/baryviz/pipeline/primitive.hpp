@@ -3,7 +3,9 @@
 // lp_setup; the Khronos CTS reference renderer's primitive assembly and clipping).
 //
 // Does, per triangle, in submission order within a chunk:
-//   * assembly from the index buffer, and the geometry stage when there is one;
+//   * assembly from the index buffer, and the geometry stage when there is one -- for a stage
+//     that keeps positions (shader.hpp) with face culling on, only after the rejections that
+//     depend on positions alone (rejected_by_position: culled, zero area, outside one plane);
 //   * classification against the clip planes (outcodes), once per vertex of the buffer when the
 //     geometry stage passes positions through (project_vertex, also run by the vertex stage);
 //   * trivial rejection, and clipping of what crosses a plane (clipping.hpp), fanned back into
@@ -35,6 +37,7 @@
 #include <cstdint>
 #include <cstring>
 #include <span>
+#include <string>
 #include <type_traits>
 
 namespace baryviz::detail {
@@ -252,6 +255,30 @@ void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<const V*, 3
     }
 }
 
+// Whether a triangle whose corners are projected as `v` draws nothing for its positions alone:
+// outside one same clip plane, unprojectable, of zero area after snapping, or culled by its
+// face -- the rejections clip_and_setup and setup_and_bin make first, by the same functions on
+// the same values. A triangle that needs clipping is left to them (its pieces are set up one by
+// one). For a geometry stage that keeps positions (geometry_shader_keeps_positions), whose
+// emitted triangles would all be rejected the same way.
+inline bool rejected_by_position(const RenderState& state, const std::array<const ProjectedVertex*, 3>& v) {
+    const unsigned any = v[0]->outcode | v[1]->outcode | v[2]->outcode;
+    if (any & kUnprojectable) return true;
+    if (v[0]->outcode & v[1]->outcode & v[2]->outcode & kAllClipPlanes) return true;
+    if (any != 0) return false;
+    const std::int64_t twice_area =
+        twice_signed_area(to_centre_grid({v[0]->snapped(), v[1]->snapped(), v[2]->snapped()}, state.subpixel_bits));
+    if (twice_area == 0) return true;
+    return (state.cull == CullMode::back && twice_area < 0) || (state.cull == CullMode::front && twice_area > 0);
+}
+
+// A geometry stage that declared keeps_positions emitted corner `corner` of a triangle of input
+// primitive `primitive` at another position. Out of line and cold: checked per emitted corner.
+[[noreturn, gnu::noinline, gnu::cold]] inline void throw_position_changed(long long primitive, int corner) {
+    throw InputError("draw: the geometry stage declares keeps_positions but moved corner " + std::to_string(corner) +
+                     " of primitive " + std::to_string(primitive));
+}
+
 // The primitive stage of one chunk: triangles [begin, end) of the index buffer assembled,
 // through the geometry stage, clipped, set up and binned into `chunk`, in submission order.
 // `shaded` and `projected` are the vertex stage's outputs, one per vertex of the buffer.
@@ -265,6 +292,10 @@ void process_chunk(const PrimitiveContext<typename GS::Output>& ctx, const GS& g
     static_assert(kChunkTriangles * (kMaxClipPolygonVertices - 2) <= kBinIndexMask);
     // Without a geometry stage every position is the vertex stage's, already classified.
     constexpr bool pass_through = std::is_same_v<GS, PassThroughGeometry<VOut>>;
+    constexpr bool keeps_positions = geometry_shader_keeps_positions<GS>();
+    // With culling on, half of a closed mesh is culled: for a stage that keeps positions that
+    // half is rejected before the stage runs (S4 with back-face culling: see README).
+    const bool reject_first = keeps_positions && ctx.state.cull != CullMode::none;
     begin_chunk(chunk);
     Emitter<GOut> emitter;
     for (long long p = begin; p < end; ++p) {
@@ -274,6 +305,10 @@ void process_chunk(const PrimitiveContext<typename GS::Output>& ctx, const GS& g
                            static_cast<std::uint32_t>(p), chunk,
                            {&projected[tri_indices[0]], &projected[tri_indices[1]], &projected[tri_indices[2]]});
         } else {
+            if (reject_first &&
+                rejected_by_position(ctx.state, {&projected[tri_indices[0]], &projected[tri_indices[1]], &projected[tri_indices[2]]})) {
+                continue;
+            }
             const std::array<VOut, 3> tri = {shaded[tri_indices[0]], shaded[tri_indices[1]], shaded[tri_indices[2]]};
             emitter.reset();
             geometry_shader(tri, static_cast<std::uint32_t>(p), emitter);
@@ -282,15 +317,21 @@ void process_chunk(const PrimitiveContext<typename GS::Output>& ctx, const GS& g
                 // Room for every piece clipping may make of it (bin.hpp: kBinIndexMask).
                 if (chunk.triangles.size() > kBinIndexMask - kMaxClipPolygonVertices) [[unlikely]] throw_chunk_overflow();
                 // An emitted vertex whose position is bit for bit an input's reuses its
-                // classification (equal bits project equally, so the first match will do;
-                // corner j is tried first, where a geometry shader usually keeps it).
+                // classification (equal bits project equally). A stage that keeps positions has
+                // corner j at input j, and is held to it; for any other the first match will do
+                // (corner j is tried first, where a geometry shader usually keeps it).
                 std::array<const ProjectedVertex*, 3> known{};
                 for (int j = 0; j < 3; ++j) {
-                    for (int n = 0; n < 3; ++n) {
-                        const int i = (j + n) % 3;
-                        if (same_bits(out[j]->position, tri[i].position)) {
-                            known[j] = &projected[tri_indices[i]];
-                            break;
+                    if constexpr (keeps_positions) {
+                        if (!same_bits(out[j]->position, tri[j].position)) [[unlikely]] throw_position_changed(p, j);
+                        known[j] = &projected[tri_indices[j]];
+                    } else {
+                        for (int n = 0; n < 3; ++n) {
+                            const int i = (j + n) % 3;
+                            if (same_bits(out[j]->position, tri[i].position)) {
+                                known[j] = &projected[tri_indices[i]];
+                                break;
+                            }
                         }
                     }
                 }

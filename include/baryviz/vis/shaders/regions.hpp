@@ -49,6 +49,9 @@ using RegionVertex = ShaderVertex<RegionVaryings, None, Wedges>;
 // face's halfedges, or the face's value three times.
 struct WedgeGeometryShader {
     using Output = RegionVertex;
+    // Corner i is emitted at gl_in[i]'s position: culled triangles are rejected before it runs
+    // (shader.hpp, geometry_shader_keeps_positions).
+    static constexpr bool keeps_positions = true;
     std::span<const glm::vec3> per_face;  // empty: take the values from the vertices
     void operator()(const std::array<RegionInputVertex, 3>& gl_in, std::uint32_t primitive_id,
                     Emitter<RegionVertex>& out) const {
