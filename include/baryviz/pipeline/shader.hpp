@@ -408,14 +408,16 @@ concept GeometryStage =
 // Whether a triangle geometry stage keeps the positions of its input
 // (`static constexpr bool keeps_positions = true;`, the CPU's counterpart of
 // NV_geometry_shader_passthrough's `layout(passthrough) in gl_PerVertex`): every triangle it
-// emits has at corner i the position of gl_in[i], bit for bit, whatever else it changes or adds,
-// and it may emit nothing. Face culling and zero-area rejection depend on the positions alone,
-// so the primitive stage then makes them on the input triangle, BEFORE the stage runs, and the
-// culled half of a closed mesh costs no geometry-stage invocation (the pixels are those of
-// running it: what it would have emitted is culled the same way). The primitive stage checks
-// the promise on every triangle it does emit and throws InputError on the first corner whose
-// position differs; a stage that breaks it only on input triangles culled before it runs is not
-// caught (those draw nothing here, whatever it would have emitted). False when it does not say.
+// emits has at corner i the position of gl_in[i], bit for bit, whatever varyings it changes or
+// adds, and it may emit nothing. Face culling, zero-area rejection and trivial rejection (outside
+// one clip plane) depend on the positions alone, so with face culling on the primitive stage
+// makes them on the input triangle, BEFORE the stage runs, and the culled half of a closed mesh
+// costs no geometry-stage invocation (the pixels are those of running it: what it would have
+// emitted is rejected the same way). Without culling it runs on every triangle. The primitive
+// stage checks the promise on every triangle it does emit and throws InputError on the first
+// corner whose position differs; a stage that breaks it only on input triangles culled before
+// it runs is not caught (those draw nothing here, whatever it would have emitted). False when
+// it does not say.
 template <class GS>
 constexpr bool geometry_shader_keeps_positions() {
     if constexpr (requires { GS::keeps_positions; }) {
