@@ -53,7 +53,6 @@
 #include "baryviz/pipeline/threads.hpp"
 #include "baryviz/pipeline/tile_raster.hpp"
 #include "baryviz/util/error.hpp"
-#include "baryviz/util/parallel_for.hpp"
 
 #include <algorithm>
 #include <climits>
@@ -116,11 +115,12 @@ void run_vertex_stage(const VS& vertex_shader, std::span<const typename VS::Inpu
                       ProjectedVertex* projected) {
     using VOut = typename VS::Output;
     const long long vertex_count = static_cast<long long>(vertices.size());
-    parallel_for(threads, vertex_count, [&](long long i) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long long i = 0; i < vertex_count; ++i) {
         ::new (static_cast<void*>(shaded + i))
             VOut(run_vertex_shader(vertex_shader, vertices[i], VertexBuiltins{static_cast<std::uint32_t>(i), 0}));
         ::new (static_cast<void*>(projected + i)) ProjectedVertex(project_vertex(shaded[i].position, planes, state));
-    });
+    }
 }
 
 // Vertex shader `vs` drawn from vertex `first` of a longer array (draw_arrays passes draw() the
@@ -139,19 +139,19 @@ struct FirstVertexShader {
 
 // 2. Primitive stage of one batch: its chunks in parallel, each into its own triangles and bins
 //    (no lock). Chunk k of the batch holds triangles [(first_chunk + k) · kChunkTriangles, ...).
-//    An exception thrown in a chunk (process_chunk's InputErrors, or the geometry stage's own)
-//    reaches the caller: the lowest chunk's, for any thread count (parallel_for.hpp).
 template <class VOut, class GS>
 void run_primitive_stage(const PrimitiveContext<typename GS::Output>& ctx, const GS& geometry_shader,
                          std::span<const std::uint32_t> indices, const VOut* shaded,
                          const ProjectedVertex* projected, long long first_chunk, std::span<ChunkScratch> batch,
                          int threads) {
     const long long triangle_count = static_cast<long long>(indices.size() / 3);
-    parallel_for_dynamic(threads, static_cast<long long>(batch.size()), 1, [&](long long k) {
+    const long long batch_chunks = static_cast<long long>(batch.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long long k = 0; k < batch_chunks; ++k) {
         const long long begin = (first_chunk + k) * kChunkTriangles;
         const long long end = std::min(triangle_count, begin + kChunkTriangles);
         process_chunk(ctx, geometry_shader, indices, shaded, projected, begin, end, batch[k]);
-    });
+    }
 }
 
 // 3. Raster stage of one batch: tiles in parallel; within a tile, the batch's chunks in order.
@@ -160,16 +160,16 @@ void run_raster_stage(const TileGrid& grid, std::span<const ChunkScratch> batch,
                       const RenderState& state, const FS& fragment_shader, int threads) {
     const int tile_count = grid.count();
     [[maybe_unused]] const bool avx2 = raster_uses_avx2(state);  // the same pixels either way
-    parallel_for_dynamic(threads, tile_count, 1, [&](long long k) {
-        const int tile_index = static_cast<int>(k);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (int tile_index = 0; tile_index < tile_count; ++tile_index) {
 #if defined(BARYVIZ_AVX2_RASTER_BUILD)
         if (avx2) {
             rasterize_tile_avx2<V>(grid, tile_index, batch, fb, state, fragment_shader);
-            return;
+            continue;
         }
 #endif
         rasterize_tile<V>(grid, tile_index, batch, fb, state, fragment_shader);
-    });
+    }
 }
 
 }  // namespace detail
@@ -180,8 +180,6 @@ void run_raster_stage(const TileGrid& grid, std::span<const ChunkScratch> batch,
 // an index out of range, an index count that is not a multiple of 3, or an invalid state (tile
 // size, sub-pixel bits). The geometry stage emits triangle strips (a functor that declares
 // `output = GeometryOutput::points` or `line_strip` is drawn by line_point_draw.hpp's overload).
-// An exception a shader functor throws reaches the caller, from the stage's parallel loop
-// (parallel_for.hpp: the lowest vertex's, chunk's or tile's), with `fb` drawn in part.
 template <class VS, class GS, class FS>
     requires VertexStage<VS> && TriangleGeometryStage<GS, typename VS::Output> && FragmentStage<FS, typename GS::Output>
 void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, const GS& geometry_shader,

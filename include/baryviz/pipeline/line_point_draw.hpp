@@ -514,18 +514,19 @@ void draw_shaded_points_lines(Framebuffer& fb, const RenderState& state, const F
     std::vector<std::vector<std::uint32_t>> bins(static_cast<std::size_t>(grid.count()));
     if (points) {
         std::vector<std::optional<SetupPoint<V>>> setups(static_cast<std::size_t>(count));
-        parallel_for(threads, count, [&](long long i) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+        for (long long i = 0; i < count; ++i) {
             const std::uint32_t v = elements[i];
             setups[i] = setup_point(shaded[v], projected[v], id_of(i), state, grid, point_size, multisample);
-        });
+        }
         for (long long i = 0; i < count; ++i) {
             if (setups[i]) bin_bounds(grid, setups[i]->bounds, static_cast<std::uint32_t>(i), bins);
         }
         // 3. Raster stage.
-        parallel_for_dynamic(threads, static_cast<long long>(grid.count()), 1, [&](long long k) {
-            const int tile_index = static_cast<int>(k);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+        for (int tile_index = 0; tile_index < grid.count(); ++tile_index) {
             const PixelRect tile = intersect(grid.tile(tile_index), grid.scissor);
-            if (tile.empty() || bins[tile_index].empty()) return;
+            if (tile.empty() || bins[tile_index].empty()) continue;
             FragmentOps ops(fb, state, ShaderTestTraits{fragment_shader_writes_depth<FS>(), fragment_shader_early_fragment_tests<FS>()});
             std::array<PointFragment<V>, kQuadLanes> quad{};
             std::array<Fragment<V>, kQuadLanes> base{};
@@ -536,22 +537,23 @@ void draw_shaded_points_lines(Framebuffer& fb, const RenderState& state, const F
                     rasterize_point_in_tile(*setups[i], tile, ops, fragment_shader, quad, base);
                 }
             }
-        });
+        }
     } else {
         if constexpr (FragmentStage<FS, V>) {
             std::vector<std::optional<SetupLine<V>>> setups(static_cast<std::size_t>(count));
-            parallel_for(threads, count, [&](long long i) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+            for (long long i = 0; i < count; ++i) {
                 const std::uint32_t a = elements[2 * i], b = elements[2 * i + 1];
                 setups[i] = setup_line(shaded[a], shaded[b], projected[a], projected[b], id_of(i), state, planes, grid,
                                        rounded_width, multisample_width);
-            });
+            }
             for (long long i = 0; i < count; ++i) {
                 if (setups[i]) bin_bounds(grid, setups[i]->bounds, static_cast<std::uint32_t>(i), bins);
             }
-            parallel_for_dynamic(threads, static_cast<long long>(grid.count()), 1, [&](long long k) {
-                const int tile_index = static_cast<int>(k);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+            for (int tile_index = 0; tile_index < grid.count(); ++tile_index) {
                 const PixelRect tile = intersect(grid.tile(tile_index), grid.scissor);
-                if (tile.empty() || bins[tile_index].empty()) return;
+                if (tile.empty() || bins[tile_index].empty()) continue;
                 FragmentOps ops(fb, state,
                                 ShaderTestTraits{fragment_shader_writes_depth<FS>(), fragment_shader_early_fragment_tests<FS>()});
                 std::array<Fragment<V>, kQuadLanes> quad{};
@@ -563,7 +565,7 @@ void draw_shaded_points_lines(Framebuffer& fb, const RenderState& state, const F
                         rasterize_line_in_tile(*setups[i], tile, ops, fragment_shader, quad, keys);
                     }
                 }
-            });
+            }
         }
     }
 }
@@ -676,7 +678,8 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
         std::vector<std::uint32_t> ids;      // the input triangle of each point or segment
     };
     std::vector<ChunkOut> chunks(static_cast<std::size_t>(chunk_count));
-    parallel_for_dynamic(threads, chunk_count, 1, [&](long long c) {
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long long c = 0; c < chunk_count; ++c) {
         ChunkOut& out = chunks[static_cast<std::size_t>(c)];
         std::conditional_t<points, PointEmitter<GOut>, LineStripEmitter<GOut>> emitter;
         const long long end = std::min(triangle_count, (c + 1) * detail::kChunkTriangles);
@@ -698,7 +701,7 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
                 }
             }
         }
-    });
+    }
     // 2b. Gathered in submission order, classified and snapped (in parallel, each alone).
     std::vector<GOut> emitted;
     std::vector<std::uint32_t> ids;
@@ -713,10 +716,11 @@ void draw(Framebuffer& fb, const RenderState& state, const VS& vertex_shader, co
     }
     std::vector<detail::ProjectedVertex> emitted_projected(emitted.size());
     std::vector<std::uint32_t> elements(emitted.size());
-    parallel_for(threads, emitted_count, [&](long long i) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long long i = 0; i < emitted_count; ++i) {
         emitted_projected[i] = detail::project_vertex(emitted[i].position, planes, state);
         elements[i] = static_cast<std::uint32_t>(i);
-    });
+    }
 
     // 2c.-3. Setup, binning and raster stage, as for a point or line list.
     detail::draw_shaded_points_lines(fb, state, fragment_shader, emitted.data(), emitted_projected.data(), points, elements, ids,
