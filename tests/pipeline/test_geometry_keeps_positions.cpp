@@ -1,6 +1,6 @@
 // A geometry stage that keeps positions (shader.hpp, geometry_shader_keeps_positions): culled
 // and zero-area triangles are rejected before it runs, with the pixels of running it; a stage
-// that breaks the promise is an InputError at draw's caller for any thread count.
+// that breaks the promise, or throws, is an exception at draw's caller for any thread count.
 #include "window_triangles.hpp"
 
 #include <doctest/doctest.h>
@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 using namespace baryviz;
@@ -39,6 +40,14 @@ struct ColoringGeometryShader {
             out.emit_vertex(o);
         }
         out.end_primitive();
+    }
+};
+
+struct WhiteShader {
+    static constexpr bool uses_derivatives = false;
+    FragmentResult operator()(const Fragment<ShaderVertex<>>&, glm::vec4& color) const {
+        color = glm::vec4(1.0f);
+        return FragmentResult::keep;
     }
 };
 
@@ -179,5 +188,28 @@ TEST_CASE("a geometry stage that moves a corner it promised to keep is an InputE
             CHECK(message == "draw: the geometry stage declares keeps_positions but moved corner 1 of primitive " +
                                  std::to_string(first));
         }
+    }
+}
+
+TEST_CASE("an exception thrown by the geometry stage reaches draw's caller from the parallel primitive stage, the lowest chunk's") {
+    struct ThrowingGeometryShader {
+        using Output = ShaderVertex<>;
+        void operator()(const std::array<ShaderVertex<>, 3>& in, std::uint32_t id, Emitter<Output>& out) const {
+            if (id >= 1500) throw std::runtime_error("geometry stage failed at " + std::to_string(id));
+            for (const auto& v : in) out.emit_vertex(v);
+        }
+    };
+    const Scene scene = make_scene();
+    for (const int threads : {1, 2, 3}) {
+        CAPTURE(threads);
+        Framebuffer fb(kSize, kSize);
+        RenderState state;
+        state.viewport = {0, 0, kSize, kSize};
+        state.threads = threads;
+        // Chunks of 1,024 triangles: chunk 1 (from 1,024) fails at 1,500 first, chunk 2 at 2,048.
+        CHECK_THROWS_WITH_AS(draw(fb, state, test::WindowSpaceVertexShader{float(kSize), float(kSize)}, ThrowingGeometryShader{},
+                                  WhiteShader{}, std::span<const glm::vec3>(scene.vertices),
+                                  std::span<const std::uint32_t>(scene.indices)),
+                             "geometry stage failed at 1500", std::runtime_error);
     }
 }

@@ -59,6 +59,7 @@
 #include <cstdint>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <span>
 #include <string>
 #include <vector>
@@ -139,6 +140,11 @@ struct FirstVertexShader {
 
 // 2. Primitive stage of one batch: its chunks in parallel, each into its own triangles and bins
 //    (no lock). Chunk k of the batch holds triangles [(first_chunk + k) · kChunkTriangles, ...).
+//    An exception thrown in a chunk (process_chunk's InputErrors, or the geometry stage's own)
+//    cannot leave the parallel region (OpenMP would end the program): the lowest failing
+//    chunk's is rethrown after it, the same error for any thread count. (A loop body, not a
+//    lambda handed to parallel_for: Clang 14 laid out one lambda of this header's templates
+//    differently in different test files, and the linker's pick crashed the others.)
 template <class VOut, class GS>
 void run_primitive_stage(const PrimitiveContext<typename GS::Output>& ctx, const GS& geometry_shader,
                          std::span<const std::uint32_t> indices, const VOut* shaded,
@@ -146,12 +152,23 @@ void run_primitive_stage(const PrimitiveContext<typename GS::Output>& ctx, const
                          int threads) {
     const long long triangle_count = static_cast<long long>(indices.size() / 3);
     const long long batch_chunks = static_cast<long long>(batch.size());
+    std::exception_ptr failure;
+    long long failed_chunk = batch_chunks;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (long long k = 0; k < batch_chunks; ++k) {
         const long long begin = (first_chunk + k) * kChunkTriangles;
         const long long end = std::min(triangle_count, begin + kChunkTriangles);
-        process_chunk(ctx, geometry_shader, indices, shaded, projected, begin, end, batch[k]);
+        try {
+            process_chunk(ctx, geometry_shader, indices, shaded, projected, begin, end, batch[k]);
+        } catch (...) {
+#pragma omp critical(baryviz_primitive_stage_failure)
+            if (k < failed_chunk) {
+                failed_chunk = k;
+                failure = std::current_exception();
+            }
+        }
     }
+    if (failure) std::rethrow_exception(failure);
 }
 
 // 3. Raster stage of one batch: tiles in parallel; within a tile, the batch's chunks in order.
