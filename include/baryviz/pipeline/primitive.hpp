@@ -257,10 +257,12 @@ void clip_and_setup(const PrimitiveContext<V>& ctx, const std::array<const V*, 3
 
 // Whether a triangle whose corners are projected as `v` draws nothing for its positions alone:
 // outside one same clip plane, unprojectable, of zero area after snapping, or culled by its
-// face -- the rejections clip_and_setup and setup_and_bin make first, by the same functions on
-// the same values. A triangle that needs clipping is left to them (its pieces are set up one by
-// one). For a geometry stage that keeps positions (geometry_shader_keeps_positions), whose
-// emitted triangles would all be rejected the same way.
+// face -- the rejections clip_and_setup and setup_and_bin make first, on the same values (the
+// same functions for the area; the face test is written out again: as one helper shared with
+// setup_and_bin it cost S1's setup_and_bin 679.6M instructions against 668.8M, callgrind). A
+// triangle that needs clipping is left to them (its pieces are set up one by one). For a
+// geometry stage that keeps positions (geometry_shader_keeps_positions), whose emitted
+// triangles would all be rejected the same way.
 inline bool rejected_by_position(const RenderState& state, const std::array<const ProjectedVertex*, 3>& v) {
     const unsigned any = v[0]->outcode | v[1]->outcode | v[2]->outcode;
     if (any & kUnprojectable) return true;
