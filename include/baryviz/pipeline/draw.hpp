@@ -40,6 +40,7 @@
 #include "baryviz/pipeline/determinism.hpp"
 #include "baryviz/pipeline/draw_scratch.hpp"
 #include "baryviz/pipeline/fixed_point.hpp"
+#include "baryviz/pipeline/float_lanes.hpp"
 #include "baryviz/pipeline/fragment_ops.hpp"
 #include "baryviz/pipeline/instruction_set.hpp"
 #include "baryviz/pipeline/framebuffer.hpp"
@@ -105,22 +106,54 @@ inline void check_indices(std::span<const std::uint32_t> indices, std::size_t ve
     }
 }
 
+// Vertex i through the one-vertex form: shaded[i] and projected[i] (run_vertex_stage below).
+template <class VS>
+inline void shade_one_vertex(const VS& vertex_shader, const typename VS::Input& vertex, long long i,
+                             const ClipPlanes& planes, const RenderState& state, typename VS::Output* shaded,
+                             ProjectedVertex* projected) {
+    using VOut = typename VS::Output;
+    ::new (static_cast<void*>(shaded + i))
+        VOut(run_vertex_shader(vertex_shader, vertex, VertexBuiltins{static_cast<std::uint32_t>(i), 0}));
+    ::new (static_cast<void*>(projected + i)) ProjectedVertex(project_vertex(shaded[i].position, planes, state));
+}
+
 // 1. Vertex stage: shaded[i] = vs(vertices[i]) -- with gl_VertexID i and gl_InstanceID 0 for
 //    a shader that takes the built-ins (shader.hpp, run_vertex_shader; a one-parameter shader
 //    is called exactly as before) --; projected[i] its classification and snapped position,
 //    which the primitive stage reuses for every triangle vertex whose position the geometry
-//    stage passed on unchanged (always, without a geometry stage).
+//    stage passed on unchanged (always, without a geometry stage). A lane-parallel shader
+//    (shader.hpp, vertex_shader_lane_parallel) shades vertices 4k..4k+3 in one call and the
+//    last count mod 4 one at a time: the same bits, so RenderState::lane_shading only picks
+//    the speed.
 template <class VS>
 void run_vertex_stage(const VS& vertex_shader, std::span<const typename VS::Input> vertices,
                       const ClipPlanes& planes, const RenderState& state, int threads, typename VS::Output* shaded,
                       ProjectedVertex* projected) {
     using VOut = typename VS::Output;
     const long long vertex_count = static_cast<long long>(vertices.size());
+    if constexpr (vertex_shader_lane_parallel<VS>()) {
+        if (state.lane_shading) {
+            using Input = typename VS::Input;
+            const long long groups = vertex_count / kFloatLanes;
+#pragma omp parallel for schedule(static) num_threads(threads)
+            for (long long g = 0; g < groups; ++g) {
+                const long long first = g * kFloatLanes;
+                for (int k = 0; k < kFloatLanes; ++k) ::new (static_cast<void*>(shaded + first + k)) VOut;
+                vertex_shader(std::span<const Input, kFloatLanes>(vertices.data() + first, kFloatLanes),
+                              std::span<VOut, kFloatLanes>(shaded + first, kFloatLanes));
+                for (long long i = first; i < first + kFloatLanes; ++i) {
+                    ::new (static_cast<void*>(projected + i)) ProjectedVertex(project_vertex(shaded[i].position, planes, state));
+                }
+            }
+            for (long long i = groups * kFloatLanes; i < vertex_count; ++i) {
+                shade_one_vertex(vertex_shader, vertices[static_cast<std::size_t>(i)], i, planes, state, shaded, projected);
+            }
+            return;
+        }
+    }
 #pragma omp parallel for schedule(static) num_threads(threads)
     for (long long i = 0; i < vertex_count; ++i) {
-        ::new (static_cast<void*>(shaded + i))
-            VOut(run_vertex_shader(vertex_shader, vertices[i], VertexBuiltins{static_cast<std::uint32_t>(i), 0}));
-        ::new (static_cast<void*>(projected + i)) ProjectedVertex(project_vertex(shaded[i].position, planes, state));
+        shade_one_vertex(vertex_shader, vertices[static_cast<std::size_t>(i)], i, planes, state, shaded, projected);
     }
 }
 

@@ -144,6 +144,13 @@ struct LaneVec3 {
     LaneVec3(FloatLanes x_, FloatLanes y_, FloatLanes z_) : x(x_), y(y_), z(z_) {}
     // A uniform vector in every lane.
     explicit LaneVec3(const glm::vec3& u) : x(u.x), y(u.y), z(u.z) {}
+    // Vector v_i in lane i (four vertices' attributes gathered, shader.hpp's lane vertex form).
+    static LaneVec3 of(const glm::vec3& v0, const glm::vec3& v1, const glm::vec3& v2, const glm::vec3& v3) {
+        return {FloatLanes::of(v0.x, v1.x, v2.x, v3.x), FloatLanes::of(v0.y, v1.y, v2.y, v3.y),
+                FloatLanes::of(v0.z, v1.z, v2.z, v3.z)};
+    }
+    // Lane `i` as a glm::vec3.
+    glm::vec3 lane(int i) const { return glm::vec3(x[i], y[i], z[i]); }
 
     friend LaneVec3 operator+(const LaneVec3& a, const LaneVec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
     friend LaneVec3 operator-(const LaneVec3& a, const LaneVec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }

@@ -196,8 +196,10 @@ struct RenderState {
     int threads = 0;
 
     // Shade a lane-parallel fragment shader (fragment_lanes.hpp) four fragments at a time where
-    // the lane path applies; false runs its scalar operator() everywhere. The image does not
-    // depend on it (tests/vis/test_reference_images.cpp renders every golden image both ways).
+    // the lane path applies, and a lane-parallel vertex shader (shader.hpp,
+    // vertex_shader_lane_parallel) four vertices at a time; false runs their scalar operator()
+    // everywhere. The image does not depend on it (tests/vis/test_reference_images.cpp renders
+    // every golden image both ways).
     bool lane_shading = true;
 
     // Rasterize with the raster stage's AVX2 build on an x86-64 CPU that has AVX2

@@ -83,6 +83,7 @@
 #include <concepts>
 #include <cstdint>
 #include <cstring>
+#include <span>
 #include <tuple>
 #include <type_traits>
 #include <vector>
@@ -393,6 +394,47 @@ typename VS::Output run_vertex_shader(const VS& vs, const typename VS::Input& in
     } else {
         (void)builtins;
         return vs(in, instance);
+    }
+}
+
+// Lane-parallel vertex shading: a vertex shader that can also shade four consecutive vertices at
+// once, one SIMD lane each (float_lanes.hpp), declares it and takes them as spans, beside the
+// one-vertex operator() it must keep:
+//
+//   struct MyVertexShader {
+//       static constexpr bool lane_parallel = true;
+//       Output operator()(const Input& in) const;                                        // one vertex
+//       void operator()(std::span<const Input, 4> in, std::span<Output, 4> out) const;  // four
+//   };
+//
+// out[i] must be, bit for bit, what operator()(in[i]) returns: write the arithmetic once over
+// float and FloatLanes, as the fragment shaders do (fragment_lanes.hpp; vis/shaders/surface.hpp's
+// SurfaceVertexShader does for the lit payloads). out's elements arrive default-initialized.
+// The vertex stage (draw.hpp, run_vertex_stage) calls the four-vertex form on vertices 4k..4k+3
+// and the one-vertex form on the last count mod 4, and on every vertex when
+// RenderState::lane_shading is false; so the image does not depend on which form ran. The
+// four-vertex form takes no built-ins: a shader that reads gl_VertexID declares no lane form.
+// Does NOT: apply to draw_arrays' first-vertex offset or to per-instance attributes
+// (draw_instanced.hpp), which run the one-vertex form.
+template <class VS>
+concept VertexStageHasLaneForm = requires(const VS& vs, std::span<const typename VS::Input, 4> in,
+                                          std::span<typename VS::Output, 4> out) { vs(in, out); };
+
+// Whether the vertex stage runs VS four vertices at a time (`static constexpr bool
+// lane_parallel = true;`); false when it does not say. A shader that says so must have the
+// four-vertex form, no built-ins, and a default-constructible Output (checked here).
+template <class VS>
+constexpr bool vertex_shader_lane_parallel() {
+    if constexpr (requires { VS::lane_parallel; }) {
+        static_assert(!VS::lane_parallel || VertexStageHasLaneForm<VS>,
+                      "a lane_parallel vertex shader needs operator()(std::span<const Input, 4>, std::span<Output, 4>)");
+        static_assert(!VS::lane_parallel || !VertexStageTakesBuiltins<VS>,
+                      "a lane_parallel vertex shader takes no VertexBuiltins (the four-vertex form has none)");
+        static_assert(!VS::lane_parallel || std::is_default_constructible_v<typename VS::Output>,
+                      "a lane_parallel vertex shader's Output must be default-constructible");
+        return VS::lane_parallel;
+    } else {
+        return false;
     }
 }
 

@@ -18,6 +18,12 @@ struct GouraudPayload {
     void operator()(const SurfaceVertex& vertex, Output& o) const {
         o.smooth.color = phong_intensity(phong, vertex.position, vertex.normal);
     }
+    // The same, four vertices in the lanes (surface.hpp, LaneParallelPayload).
+    void operator()(std::span<const SurfaceVertex, kFloatLanes> vertices, std::span<Output, kFloatLanes> out) const {
+        const LaneVec3 rgb = phong_intensity(phong, vertex_lanes(vertices, &SurfaceVertex::position),
+                                             vertex_lanes(vertices, &SurfaceVertex::normal));
+        for (int k = 0; k < kFloatLanes; ++k) out[k].smooth.color = rgb.lane(k);
+    }
 };
 using GouraudVertexShader = SurfaceVertexShader<GouraudPayload>;
 

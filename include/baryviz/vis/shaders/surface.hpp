@@ -64,6 +64,20 @@ concept WorldVaryings = requires(Smooth& s) {
 //       void operator()(const SurfaceVertex& vertex, Output& o) const;  // GLSL: void payload(SurfaceVertex vertex)
 //   };
 //   using MyVertexShader = SurfaceVertexShader<MyPayload>;
+//
+// A payload that also has a four-vertex form, `void operator()(std::span<const SurfaceVertex, 4>,
+// std::span<Output, 4>) const` computing in FloatLanes what the one-vertex form computes
+// (gouraud's and vertex-flat's Phong at the vertex), makes the shader lane-parallel (shader.hpp,
+// vertex_shader_lane_parallel): four vertices per call, the same bits.
+template <class Payload>
+concept LaneParallelPayload = requires(const Payload& payload, std::span<const SurfaceVertex, kFloatLanes> vertices,
+                                       std::span<typename Payload::Output, kFloatLanes> out) { payload(vertices, out); };
+
+// Attribute `member` of four vertices, vertex i in lane i.
+inline LaneVec3 vertex_lanes(std::span<const SurfaceVertex, kFloatLanes> vertices, glm::vec3 SurfaceVertex::*member) {
+    return LaneVec3::of(vertices[0].*member, vertices[1].*member, vertices[2].*member, vertices[3].*member);
+}
+
 template <class Payload>
 struct SurfaceVertexShader {
     using Input = SurfaceVertex;
@@ -86,6 +100,22 @@ struct SurfaceVertexShader {
         }
         payload(vertex, o);
         return o;
+    }
+
+    // Four vertices: gl_Position and the world varyings as above, one vertex at a time (a few
+    // operations each), then the payload's lane form (its lighting, the costly part).
+    static constexpr bool lane_parallel = LaneParallelPayload<Payload>;
+    void operator()(std::span<const SurfaceVertex, kFloatLanes> vertices, std::span<Output, kFloatLanes> out) const
+        requires LaneParallelPayload<Payload>
+    {
+        for (int k = 0; k < kFloatLanes; ++k) {
+            out[k].position = clip_position(view_projection, vertices[k].position);
+            if constexpr (WorldVaryings<typename Output::Smooth>) {
+                out[k].smooth.world_position = vertices[k].position;
+                out[k].smooth.world_normal = vertices[k].normal;
+            }
+        }
+        payload(vertices, out);
     }
 };
 

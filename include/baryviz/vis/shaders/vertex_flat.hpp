@@ -22,6 +22,15 @@ struct VertexFlatPayload {
         o.flat.color = phong_intensity(phong, vertex.position, vertex.normal);  // vertex_color = get_result_color_lighting(...)
         o.flat.value = vertex.value;
     }
+    // The same, four vertices in the lanes (surface.hpp, LaneParallelPayload).
+    void operator()(std::span<const SurfaceVertex, kFloatLanes> vertices, std::span<Output, kFloatLanes> out) const {
+        const LaneVec3 rgb = phong_intensity(phong, vertex_lanes(vertices, &SurfaceVertex::position),
+                                             vertex_lanes(vertices, &SurfaceVertex::normal));
+        for (int k = 0; k < kFloatLanes; ++k) {
+            out[k].flat.color = rgb.lane(k);
+            out[k].flat.value = vertices[k].value;
+        }
+    }
 };
 using VertexFlatVertexShader = SurfaceVertexShader<VertexFlatPayload>;
 
