@@ -30,7 +30,7 @@ struct CurvaturePayload {
 using CurvatureVertexShader = SurfaceVertexShader<CurvaturePayload>;
 
 // Lane-parallel (fragment_lanes.hpp): one body over the fragment type, for one fragment or a quad
-// (the colour map is looked up per lane).
+// (the colour map looked up once per corner a written lane needs).
 struct CurvatureConstantFragmentShader {
     static constexpr bool lane_parallel = true;
     DataUniforms u;
@@ -42,9 +42,20 @@ struct CurvatureConstantFragmentShader {
         const vec3_t<T> coords = vec3_t<T>(smooth_varying(f, &RegionVaryings::coords));
         const auto corner = max_diagram_corner(coords);  // listing 4
         const auto other = runner_up_corner(coords, corner);
-        const vec3_t<T> values = vec3_t<T>(f.flat.value);
-        const vec3_t<T> rgb = u.color_of(component(values, corner), active_lanes(f));
-        const vec3_t<T> neighbour = u.color_of(component(values, other), active_lanes(f));
+        vec3_t<T> rgb, neighbour;
+        if constexpr (std::is_same_v<T, float>) {
+            rgb = u.color_of(f.flat.value[corner]);
+            neighbour = u.color_of(f.flat.value[other]);
+        } else {
+            // A quad's lanes pick their colours from those of the triangle's three values, each
+            // needed one looked up once (per lane it was two lookups a lane: S3-cc, see README);
+            // the written lanes get the bits of the scalar form's lookups, helpers may get zeros.
+            const unsigned active = active_lanes(f);
+            const unsigned needed = corners_in(corner, active) | (u.overlay.antialias ? corners_in(other, active) : 0u);
+            const std::array<glm::vec3, 3> colors = u.corner_colors(f.flat.value, needed);
+            rgb = wedge_color(colors, corner);
+            neighbour = wedge_color(colors, other);
+        }
         return finish_region(f, u, rgb, neighbour, region_border_distance(f, corner, other), per_corner_data);
     }
     FragmentResult operator()(const Fragment<RegionVertex>& f, glm::vec4& out) const {

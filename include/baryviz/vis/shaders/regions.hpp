@@ -122,6 +122,14 @@ inline LaneVec3 wedge_color(const std::array<glm::vec3, 3>& colors, CornerLanes 
     return select(is_corner(k, 0), LaneVec3(colors[0]), select(is_corner(k, 1), LaneVec3(colors[1]), LaneVec3(colors[2])));
 }
 inline const glm::vec3& wedge_color(const std::array<glm::vec3, 3>& colors, int k) { return colors[k]; }
+// The corners that the lanes in `lanes` (bit i: lane i) hold in k, as bits (bit c: corner c).
+inline unsigned corners_in(CornerLanes k, unsigned lanes) {
+    unsigned corners = 0;
+    for (int lane = 0; lane < 4; ++lane) {
+        if (lanes & (1u << lane)) corners |= 1u << k[lane];
+    }
+    return corners;
+}
 
 inline CornerLanes max_diagram_corner(const LaneVec3& c) {
     return select_corner(c.x > c.y, select_corner(c.x > c.z, corner_lanes(0), corner_lanes(2)),

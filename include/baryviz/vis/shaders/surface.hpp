@@ -146,6 +146,16 @@ struct DataUniforms {
         return {FloatLanes::of(c[0].x, c[1].x, c[2].x, c[3].x), FloatLanes::of(c[0].y, c[1].y, c[2].y, c[3].y),
                 FloatLanes::of(c[0].z, c[1].z, c[2].z, c[3].z)};
     }
+    // The colours of a triangle's three flat values (its wedges) for the corners whose bit is set
+    // in `corners` (bit k: corner k), zeros for the others: a quad's lanes pick theirs from these
+    // (regions.hpp, wedge_color), each value looked up once rather than once per lane.
+    std::array<glm::vec3, 3> corner_colors(const glm::vec3& values, unsigned corners) const {
+        std::array<glm::vec3, 3> c{};
+        for (int k = 0; k < 3; ++k) {
+            if (corners & (1u << k)) c[static_cast<std::size_t>(k)] = color_of(values[k]);
+        }
+        return c;
+    }
     // Lighting modulation (lighting.hpp, data_floor) when lit; Vec3 is glm::vec3 or LaneVec3.
     template <class Vec3>
     Vec3 shade(const Vec3& color, const Vec3& p, const Vec3& n) const {
