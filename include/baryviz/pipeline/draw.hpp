@@ -106,6 +106,13 @@ inline void check_indices(std::span<const std::uint32_t> indices, std::size_t ve
     }
 }
 
+// projected[i] from shaded vertex i's position (run_vertex_stage below).
+template <class VOut>
+inline void project_shaded_vertex(const VOut* shaded, long long i, const ClipPlanes& planes, const RenderState& state,
+                                  ProjectedVertex* projected) {
+    ::new (static_cast<void*>(projected + i)) ProjectedVertex(project_vertex(shaded[i].position, planes, state));
+}
+
 // Vertex i through the one-vertex form: shaded[i] and projected[i] (run_vertex_stage below).
 template <class VS>
 inline void shade_one_vertex(const VS& vertex_shader, const typename VS::Input& vertex, long long i,
@@ -114,7 +121,7 @@ inline void shade_one_vertex(const VS& vertex_shader, const typename VS::Input& 
     using VOut = typename VS::Output;
     ::new (static_cast<void*>(shaded + i))
         VOut(run_vertex_shader(vertex_shader, vertex, VertexBuiltins{static_cast<std::uint32_t>(i), 0}));
-    ::new (static_cast<void*>(projected + i)) ProjectedVertex(project_vertex(shaded[i].position, planes, state));
+    project_shaded_vertex(shaded, i, planes, state, projected);
 }
 
 // 1. Vertex stage: shaded[i] = vs(vertices[i]) -- with gl_VertexID i and gl_InstanceID 0 for
@@ -141,9 +148,7 @@ void run_vertex_stage(const VS& vertex_shader, std::span<const typename VS::Inpu
                 for (int k = 0; k < kFloatLanes; ++k) ::new (static_cast<void*>(shaded + first + k)) VOut;
                 vertex_shader(std::span<const Input, kFloatLanes>(vertices.data() + first, kFloatLanes),
                               std::span<VOut, kFloatLanes>(shaded + first, kFloatLanes));
-                for (long long i = first; i < first + kFloatLanes; ++i) {
-                    ::new (static_cast<void*>(projected + i)) ProjectedVertex(project_vertex(shaded[i].position, planes, state));
-                }
+                for (long long i = first; i < first + kFloatLanes; ++i) project_shaded_vertex(shaded, i, planes, state, projected);
             }
             for (long long i = groups * kFloatLanes; i < vertex_count; ++i) {
                 shade_one_vertex(vertex_shader, vertices[static_cast<std::size_t>(i)], i, planes, state, shaded, projected);

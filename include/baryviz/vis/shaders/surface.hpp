@@ -103,7 +103,10 @@ struct SurfaceVertexShader {
     }
 
     // Four vertices: gl_Position and the world varyings as above, one vertex at a time (a few
-    // operations each), then the payload's lane form (its lighting, the costly part).
+    // operations each), then the payload's lane form (its lighting, the costly part). The first
+    // lines are written out again, not shared with the form above through a helper that writes
+    // into `o`: that helper cost curvature-constant's one-vertex stage 14.46M instructions
+    // against 14.02M (S3-cc, callgrind, one thread).
     static constexpr bool lane_parallel = LaneParallelPayload<Payload>;
     void operator()(std::span<const SurfaceVertex, kFloatLanes> vertices, std::span<Output, kFloatLanes> out) const
         requires LaneParallelPayload<Payload>
@@ -134,18 +137,8 @@ struct DataUniforms {
     PhongUniforms phong;
     OverlayUniforms overlay;
 
-    // The colour map applied to a value (NaN: the no-data colour); for lanes, to the value of each
-    // lane in `active` (bit i: lane i; fragment_lanes.hpp, active_lanes), zeros in the others.
+    // The colour map applied to a value (NaN: the no-data colour).
     glm::vec3 color_of(float value) const { return map->map(value, range); }
-    glm::vec3 color_of(float value, unsigned /*active: one fragment*/) const { return color_of(value); }
-    LaneVec3 color_of(FloatLanes value, unsigned active) const {
-        std::array<glm::vec3, 4> c{};
-        for (int lane = 0; lane < 4; ++lane) {
-            if (active & (1u << lane)) c[static_cast<std::size_t>(lane)] = color_of(value[lane]);
-        }
-        return {FloatLanes::of(c[0].x, c[1].x, c[2].x, c[3].x), FloatLanes::of(c[0].y, c[1].y, c[2].y, c[3].y),
-                FloatLanes::of(c[0].z, c[1].z, c[2].z, c[3].z)};
-    }
     // The colours of a triangle's three flat values (its wedges) for the corners whose bit is set
     // in `corners` (bit k: corner k), zeros for the others: a quad's lanes pick theirs from these
     // (regions.hpp, wedge_color), each value looked up once rather than once per lane.
